@@ -1,0 +1,979 @@
+"""The case file as pydantic models (the contract of ``CASE_FORMAT.md``).
+
+Attribute names are the YAML keys. Every model forbids unknown keys (with a "did you
+mean" hint), every field says what it means and its unit, and discriminated unions on
+``type`` select shapes, materials, motions and probes. Checks that need the whole case
+(vector lengths against ``dimensions``, names that must exist or be unique) run in
+``Case``'s model validator; their errors carry the key path of the offending entry.
+
+After validation a few defaults that depend on ``dimensions`` or ``name`` are filled
+in, so downstream code never sees ``None`` for them: ``gravity`` (zeros),
+``domain.periodic`` (all false), ``output.directory`` (``runs/<name>``), mesh
+``translate`` (zeros) and ``rotate`` (zeros), rotation ``axis`` in 3D (``[0, 0, 1]``).
+
+``python -c "from sphcli.case import write_schema; write_schema()"`` rewrites
+``schemas/case.schema.json``.
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+import math
+import re
+from pathlib import Path
+from typing import Annotated, Any, Literal, Union
+
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    PlainValidator,
+    PrivateAttr,
+    WithJsonSchema,
+    model_validator,
+)
+from pydantic_core import PydanticCustomError
+
+from sphcli.case.expressions import ALL_VARIABLES, Expression
+
+SCHEMA_PATH = Path(__file__).resolve().parents[2] / "schemas" / "case.schema.json"
+
+KERNELS = ("wendland_c2", "cubic_spline", "quintic_spline")
+#: kernel support radius in units of h
+KERNEL_SUPPORT = {"wendland_c2": 2.0, "cubic_spline": 2.0, "quintic_spline": 3.0}
+AXES = ("x", "y", "z")
+
+Loc = tuple[str | int, ...]
+
+# ---------------------------------------------------------------------------- types
+
+_NAME_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_\-]*$")
+
+
+def _check_name(value: Any) -> str:
+    if not isinstance(value, str):
+        raise ValueError(f"expected a name (a string), got {type(value).__name__}")
+    if not _NAME_RE.match(value) or len(value) > 64:
+        raise ValueError(
+            f"{value!r} is not a valid name: use letters, digits, '_' and '-', starting"
+            " with a letter or '_' (at most 64 characters)"
+        )
+    return value
+
+
+Name = Annotated[
+    str,
+    PlainValidator(_check_name),
+    WithJsonSchema({"type": "string", "pattern": _NAME_RE.pattern, "maxLength": 64}),
+]
+
+FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+NonNegativeFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+Vector = list[FiniteFloat]
+
+
+def _value_type(variables: tuple[str, ...]) -> Any:
+    """A number, or an expression string in ``variables`` (checked at load time)."""
+
+    def validate(value: Any) -> float | str:
+        if isinstance(value, bool):
+            raise ValueError(f"expected a number or an expression string, got {value!r}")
+        if isinstance(value, int | float):
+            if not math.isfinite(value):
+                raise ValueError(f"must be a finite number (given: {value!r})")
+            return float(value)
+        if isinstance(value, str):
+            text = value.strip()
+            try:
+                number = float(text)
+            except ValueError:
+                Expression(text, allowed=variables)  # ExpressionError is a ValueError
+                return text
+            if not math.isfinite(number):
+                raise ValueError(f"must be a finite number (given: {value!r})")
+            return number
+        raise ValueError(
+            f"expected a number or an expression string in {', '.join(variables)},"
+            f" got {type(value).__name__}"
+        )
+
+    schema = {
+        "anyOf": [
+            {"type": "number"},
+            {"type": "string", "description": f"expression in {', '.join(variables)}"},
+        ]
+    }
+    return Annotated[float | str, PlainValidator(validate), WithJsonSchema(schema)]
+
+
+#: a number or an expression in x, y, z, t (per particle, per time)
+SpaceTimeValue = _value_type(ALL_VARIABLES)
+#: a number or an expression in t (time only: motions)
+TimeValue = _value_type(("t",))
+
+
+def _did_you_mean(word: str, choices: list[str]) -> str:
+    close = difflib.get_close_matches(word, choices, n=1, cutoff=0.6)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+class CaseModel(BaseModel):
+    """Base of every case model: unknown keys are errors with a "did you mean" hint."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _refuse_unknown_keys(cls, data: Any) -> Any:
+        if isinstance(data, dict):
+            allowed = list(cls.model_fields)
+            unknown = [str(k) for k in data if k not in cls.model_fields]
+            if unknown:
+                issues = []
+                for key in unknown:
+                    hint = _did_you_mean(key, allowed)
+                    if not hint:
+                        hint = f" (allowed: {', '.join(allowed)})"
+                    issues.append((key, f"unknown key {key!r}{hint}"))
+                raise PydanticCustomError(
+                    "unknown_key", "{message}", {"message": issues[0][1], "keys": issues}
+                )
+        return data
+
+
+def _vector(errors: list, loc: Loc, value: list | None, n: int, dim: int | None = None) -> None:
+    if value is not None and len(value) != n:
+        what = f"dimensions: {n}" if dim is None or n == dim else f"dimensions - 1 = {n}"
+        noun = "number" if n == 1 else "numbers"
+        errors.append((loc, f"expected {n} {noun} ({what}), got {len(value)}"))
+
+
+# ---------------------------------------------------------------------------- domain
+
+
+class Domain(CaseModel):
+    """The simulated region; particles leaving it are removed, counted and reported."""
+
+    min: Vector = Field(description="lower corner of the domain [m]")
+    max: Vector = Field(description="upper corner of the domain [m]")
+    periodic: list[bool] | None = Field(
+        default=None,
+        description="per axis: is the axis periodic (no walls across it)? [-]; default all false",
+    )
+
+
+class Particles(CaseModel):
+    """Particle lattice and smoothing kernel."""
+
+    spacing: PositiveFloat = Field(description="initial particle spacing dx [m]")
+    smoothing_ratio: PositiveFloat = Field(
+        default=1.3, description="h / dx: smoothing length in units of the spacing [-]"
+    )
+    kernel: Literal["wendland_c2", "cubic_spline", "quintic_spline"] = Field(
+        default="wendland_c2",
+        description="smoothing kernel: wendland_c2 and cubic_spline have support 2h,"
+        " quintic_spline 3h",
+    )
+    smoothing_length: PositiveFloat | None = Field(
+        default=None,
+        description="explicit smoothing length h [m]; overrides spacing * smoothing_ratio",
+    )
+
+    @property
+    def h(self) -> float:
+        """The smoothing length h [m]."""
+        if self.smoothing_length is not None:
+            return self.smoothing_length
+        return self.smoothing_ratio * self.spacing
+
+    @property
+    def support_radius(self) -> float:
+        """Kernel support radius (2h or 3h) [m]."""
+        return KERNEL_SUPPORT[self.kernel] * self.h
+
+
+# ---------------------------------------------------------------------------- materials
+
+
+class TaitEOS(CaseModel):
+    """Tait equation of state P = rho0 c_s^2 / gamma ((rho/rho0)^gamma - 1) + P_b."""
+
+    gamma: PositiveFloat = Field(default=7.0, description="Tait exponent gamma [-]")
+    background_pressure: FiniteFloat = Field(
+        default=0.0, description="background pressure P_b added to the Tait pressure [Pa]"
+    )
+
+
+class FluidMaterial(CaseModel):
+    """A weakly compressible Newtonian fluid."""
+
+    type: Literal["fluid"] = Field(default="fluid", description="material model: fluid")
+    density: PositiveFloat = Field(description="rest density rho0 [kg/m^3]")
+    viscosity: NonNegativeFloat = Field(description="dynamic viscosity mu [Pa s]")
+    sound_speed: PositiveFloat | None = Field(
+        default=None,
+        description="artificial speed of sound c_s [m/s]; give this or reference_velocity",
+    )
+    reference_velocity: PositiveFloat | None = Field(
+        default=None,
+        description="largest expected flow speed V [m/s]; c_s = 10 V (density variation"
+        " about 1%); give this or sound_speed",
+    )
+    eos: TaitEOS = Field(default_factory=TaitEOS, description="equation of state")
+
+    @model_validator(mode="after")
+    def _one_speed(self) -> FluidMaterial:
+        if (self.sound_speed is None) == (self.reference_velocity is None):
+            raise ValueError("give exactly one of sound_speed and reference_velocity")
+        return self
+
+    def resolved_sound_speed(self) -> float:
+        """c_s [m/s]: ``sound_speed``, or 10 x ``reference_velocity``."""
+        if self.sound_speed is not None:
+            return self.sound_speed
+        assert self.reference_velocity is not None
+        return 10.0 * self.reference_velocity
+
+
+# later material models (solid, bingham, ...) join this union
+Material = Annotated[Union[FluidMaterial], Field(discriminator="type")]  # noqa: UP007
+
+# ---------------------------------------------------------------------------- shapes
+
+
+class BoxShape(CaseModel):
+    """An axis-aligned box (a rectangle in 2D)."""
+
+    type: Literal["box"] = Field(default="box", description="shape: box")
+    min: Vector = Field(description="lower corner [m]")
+    max: Vector = Field(description="upper corner [m]")
+
+    @model_validator(mode="after")
+    def _ordered(self) -> BoxShape:
+        if len(self.min) == len(self.max):
+            for i, (a, b) in enumerate(zip(self.min, self.max, strict=True)):
+                if not a < b:
+                    raise ValueError(f"min must be below max on every axis ({AXES[i]}: {a} >= {b})")
+        return self
+
+
+class SphereShape(CaseModel):
+    """A sphere (a circle in 2D)."""
+
+    type: Literal["sphere"] = Field(default="sphere", description="shape: sphere")
+    center: Vector = Field(description="centre [m]")
+    radius: PositiveFloat = Field(description="radius [m]")
+
+
+class CylinderShape(CaseModel):
+    """A solid circular cylinder (3D only)."""
+
+    type: Literal["cylinder"] = Field(default="cylinder", description="shape: cylinder (3D)")
+    center: Vector = Field(description="centre of the cylinder, the middle of its axis [m]")
+    axis: Vector = Field(description="direction of the axis (normalised) [-]")
+    radius: PositiveFloat = Field(description="radius [m]")
+    length: PositiveFloat = Field(description="length along the axis [m]")
+
+    @model_validator(mode="after")
+    def _axis(self) -> CylinderShape:
+        if not any(self.axis):
+            raise ValueError("axis must not be the zero vector")
+        return self
+
+
+class PolygonShape(CaseModel):
+    """A closed polygon (2D only); the last point joins the first."""
+
+    type: Literal["polygon"] = Field(default="polygon", description="shape: polygon (2D)")
+    points: list[Vector] = Field(min_length=3, description="vertices in order, [x, y] [m]")
+
+    @model_validator(mode="after")
+    def _points(self) -> PolygonShape:
+        if all(len(p) == 2 for p in self.points):
+            pts = self.points
+            area = 0.5 * sum(
+                pts[i][0] * pts[i - 1][1] - pts[i - 1][0] * pts[i][1] for i in range(len(pts))
+            )
+            if area == 0.0:
+                raise ValueError("polygon has zero area")
+        return self
+
+
+class MeshShape(CaseModel):
+    """A surface or volume mesh from a file (STL closed surface, gmsh .msh/.geo, meshio)."""
+
+    type: Literal["mesh"] = Field(default="mesh", description="shape: mesh from a file")
+    file: str = Field(description="mesh file, relative to the case file's folder")
+    scale: FiniteFloat | Vector = Field(
+        default=1.0, description="scale factor, or one per axis [-], applied first"
+    )
+    translate: Vector | None = Field(
+        default=None, description="translation applied last [m]; default zeros"
+    )
+    rotate: Vector | None = Field(
+        default=None,
+        description="rotation angles about x, y, z [degrees], applied in that order after"
+        " scaling; 3 entries also in 2D (only z is used); default zeros",
+    )
+
+
+class HeightmapShape(CaseModel):
+    """Terrain: the region below a surface given on a regular grid."""
+
+    type: Literal["heightmap"] = Field(default="heightmap", description="shape: heightmap")
+    file: str = Field(
+        description="grid of heights (CSV or NPY; 2D: a profile), relative to the case folder"
+    )
+    origin: Vector = Field(
+        description="position of the first grid point [m]; its last entry is the base"
+        " elevation added to the heights"
+    )
+    cell: PositiveFloat | list[PositiveFloat] = Field(
+        description="grid spacing [m]: one number, or one per horizontal axis"
+    )
+
+
+class UnionShape(CaseModel):
+    """All shapes together."""
+
+    type: Literal["union"] = Field(default="union", description="shape: union")
+    shapes: list[Shape] = Field(min_length=1, description="shapes to join")
+
+
+class DifferenceShape(CaseModel):
+    """The first shape minus all the others."""
+
+    type: Literal["difference"] = Field(default="difference", description="shape: difference")
+    shapes: list[Shape] = Field(min_length=2, description="the first shape, then those removed")
+
+
+Shape = Annotated[
+    Union[  # noqa: UP007
+        BoxShape,
+        SphereShape,
+        CylinderShape,
+        PolygonShape,
+        MeshShape,
+        HeightmapShape,
+        UnionShape,
+        DifferenceShape,
+    ],
+    Field(discriminator="type"),
+]
+UnionShape.model_rebuild()
+DifferenceShape.model_rebuild()
+
+# ---------------------------------------------------------------------------- motion
+
+
+class _MotionBase(CaseModel):
+    start: NonNegativeFloat | None = Field(
+        default=None, description="time the motion starts [s]; default 0"
+    )
+    stop: NonNegativeFloat | None = Field(
+        default=None, description="time the motion stops [s]; default never"
+    )
+
+    @model_validator(mode="after")
+    def _window(self) -> _MotionBase:
+        if self.start is not None and self.stop is not None and self.stop <= self.start:
+            raise ValueError(f"stop ({self.stop}) must be after start ({self.start})")
+        return self
+
+
+class LinearMotion(_MotionBase):
+    """Translation at a prescribed velocity."""
+
+    type: Literal["linear"] = Field(default="linear", description="motion: linear")
+    velocity: list[TimeValue] = Field(description="velocity [m/s]; entries may be expressions in t")
+
+
+class RotationMotion(_MotionBase):
+    """Rotation about a fixed centre (and axis in 3D)."""
+
+    type: Literal["rotation"] = Field(default="rotation", description="motion: rotation")
+    center: Vector = Field(description="centre of rotation [m]")
+    axis: Vector | None = Field(
+        default=None, description="rotation axis (3D only) [-]; default [0, 0, 1]"
+    )
+    angular_velocity: TimeValue | None = Field(
+        default=None, description="angular velocity [rad/s], counter-clockwise; or give rpm"
+    )
+    rpm: TimeValue | None = Field(
+        default=None, description="revolutions per minute [1/min]; or give angular_velocity"
+    )
+
+    @model_validator(mode="after")
+    def _one_rate(self) -> RotationMotion:
+        if (self.angular_velocity is None) == (self.rpm is None):
+            raise ValueError("give exactly one of angular_velocity and rpm")
+        return self
+
+
+class OscillationMotion(_MotionBase):
+    """Sinusoidal translation: displacement = amplitude sin(2 pi frequency t) direction."""
+
+    type: Literal["oscillation"] = Field(default="oscillation", description="motion: oscillation")
+    direction: Vector = Field(description="direction of the displacement (normalised) [-]")
+    amplitude: TimeValue = Field(description="displacement amplitude [m]; may depend on t")
+    frequency: PositiveFloat = Field(description="frequency [Hz]")
+
+    @model_validator(mode="after")
+    def _direction(self) -> OscillationMotion:
+        if not any(self.direction):
+            raise ValueError("direction must not be the zero vector")
+        return self
+
+
+class TableMotion(_MotionBase):
+    """Position (and in 3D orientation) interpolated from a CSV table."""
+
+    type: Literal["table"] = Field(default="table", description="motion: table")
+    file: str = Field(
+        description="CSV of time [s] and position [m] (3D: and orientation), relative to the"
+        " case folder"
+    )
+
+
+Motion = Annotated[
+    Union[LinearMotion, RotationMotion, OscillationMotion, TableMotion],  # noqa: UP007
+    Field(discriminator="type"),
+]
+
+# ---------------------------------------------------------------------------- bodies
+
+MATERIAL_ROLES = {"fluid": "fluid", "solid": "solid"}
+
+
+class Initial(CaseModel):
+    """Initial conditions of a body's particles."""
+
+    velocity: list[SpaceTimeValue] | None = Field(
+        default=None,
+        description="initial velocity [m/s]; entries may be expressions in x, y, z; default 0",
+    )
+    hydrostatic: bool = Field(
+        default=False,
+        description="set density and pressure from the hydrostatic column under gravity",
+    )
+
+
+class BoundarySpec(CaseModel):
+    """Boundary treatment of a wall body."""
+
+    method: Literal["wall_force", "dynamic_particles"] | None = Field(
+        default=None,
+        description="wall_force (repulsive wall forces) or dynamic_particles; default:"
+        " numerics.boundary",
+    )
+
+
+class Body(CaseModel):
+    """A body: fluid or solid particles filling a shape, or a wall on its surface."""
+
+    name: Name = Field(description="unique body name")
+    role: Literal["fluid", "solid", "wall", "rigid"] = Field(
+        description="fluid or solid: particles fill the shape; wall: boundary particles on"
+        " its surface; rigid: a rigid body (prescribed motion, or floating without one)"
+    )
+    material: Name | None = Field(
+        default=None, description="name of a material in `materials` (required for fluid, solid)"
+    )
+    shape: Shape = Field(description="the body's geometry")
+    initial: Initial = Field(default_factory=Initial, description="initial conditions")
+    open_faces: list[Literal["+x", "-x", "+y", "-y", "+z", "-z"]] = Field(
+        default_factory=list, description="faces of a box wall left open, e.g. ['+y']"
+    )
+    boundary: BoundarySpec = Field(
+        default_factory=BoundarySpec, description="boundary method of a wall"
+    )
+    fluid_side: Literal["inside", "outside"] = Field(
+        default="inside",
+        description="where the fluid is: inside (a tank) or outside (an obstacle) the shape",
+    )
+    slip: Literal["no_slip", "free_slip"] = Field(
+        default="no_slip", description="wall condition for the tangential velocity"
+    )
+    motion: Motion | None = Field(
+        default=None, description="prescribed motion (wall or rigid bodies)"
+    )
+
+    @model_validator(mode="after")
+    def _role_rules(self) -> Body:
+        if self.role in MATERIAL_ROLES and self.material is None:
+            raise ValueError(f"a {self.role} body needs a material")
+        if self.open_faces:
+            if self.role != "wall" or not isinstance(self.shape, BoxShape):
+                raise ValueError("open_faces is only allowed on wall bodies with a box shape")
+            if len(set(self.open_faces)) != len(self.open_faces):
+                raise ValueError("open_faces lists a face twice")
+        if self.motion is not None and self.role not in ("wall", "rigid"):
+            raise ValueError("motion is only allowed on wall and rigid bodies")
+        return self
+
+
+# ---------------------------------------------------------------------------- inlets
+
+
+class InletBox(CaseModel):
+    """An inflow segment (2D) or patch (3D): a box flat along the inflow axis."""
+
+    type: Literal["box"] = Field(default="box", description="inlet shape: box")
+    min: Vector = Field(description="lower corner [m]")
+    max: Vector = Field(description="upper corner [m]; equal to min on the inflow axis")
+
+    @model_validator(mode="after")
+    def _flat(self) -> InletBox:
+        if len(self.min) == len(self.max):
+            if any(a > b for a, b in zip(self.min, self.max, strict=True)):
+                raise ValueError("min must not be above max on any axis")
+            flat = sum(a == b for a, b in zip(self.min, self.max, strict=True))
+            if flat != 1:
+                raise ValueError(
+                    "an inlet is a segment (2D) or a patch (3D): min and max must be equal on"
+                    f" exactly one axis, the inflow axis (equal on {flat})"
+                )
+        return self
+
+
+class Inlet(CaseModel):
+    """An inflow surface: particles enter on the lattice at the given velocity."""
+
+    name: Name = Field(description="unique inlet name")
+    material: Name = Field(description="name of a fluid material in `materials`")
+    shape: InletBox = Field(description="the inflow segment or patch")
+    velocity: list[SpaceTimeValue] = Field(
+        description="inflow velocity [m/s]; entries may be expressions in x, y, z, t"
+    )
+    start: NonNegativeFloat = Field(default=0.0, description="time inflow starts [s]")
+    stop: NonNegativeFloat | None = Field(
+        default=None, description="time inflow stops [s]; default never"
+    )
+
+    @model_validator(mode="after")
+    def _window(self) -> Inlet:
+        if self.stop is not None and self.stop <= self.start:
+            raise ValueError(f"stop ({self.stop}) must be after start ({self.start})")
+        return self
+
+
+# ---------------------------------------------------------------------------- control
+
+
+class TimeControl(CaseModel):
+    """Simulated time and time-step control (YAML key ``time``)."""
+
+    end: PositiveFloat = Field(description="simulated end time [s]")
+    cfl: float = Field(
+        default=0.25,
+        gt=0,
+        le=1,
+        description="factor on the CFL, viscous and force time-step limits, in (0, 1] [-]",
+    )
+    dt_max: PositiveFloat | None = Field(default=None, description="largest time step [s]")
+    dt_min: PositiveFloat | None = Field(
+        default=None, description="smallest time step [s]; below it the run stops as diverged"
+    )
+
+    @model_validator(mode="after")
+    def _dt(self) -> TimeControl:
+        if self.dt_min is not None and self.dt_max is not None and self.dt_min > self.dt_max:
+            raise ValueError(f"dt_min ({self.dt_min}) must not exceed dt_max ({self.dt_max})")
+        return self
+
+
+FIELDS = ("velocity", "pressure", "density", "material", "mass", "body", "id")
+
+
+class Output(CaseModel):
+    """Frames written for ParaView."""
+
+    directory: str | None = Field(
+        default=None,
+        description="run directory, relative to the working directory; default runs/<name>",
+    )
+    interval: PositiveFloat = Field(description="simulated time between frames [s]")
+    fields: list[Literal["velocity", "pressure", "density", "material", "mass", "body", "id"]] = (
+        Field(
+            default_factory=lambda: ["velocity", "pressure", "density", "material"],
+            min_length=1,
+            description="particle fields saved in each frame",
+        )
+    )
+    format: Literal["vtu"] = Field(default="vtu", description="frame format (VTU + PVD)")
+
+
+class Checkpoint(CaseModel):
+    """Restart files; one is also written when a run ends or is interrupted."""
+
+    interval: PositiveFloat | None = Field(
+        default=None, description="simulated time between checkpoints [s]; default: only at end"
+    )
+    keep: int = Field(default=2, ge=1, description="number of newest checkpoints kept")
+
+
+class Numerics(CaseModel):
+    """Scheme settings."""
+
+    artificial_viscosity: NonNegativeFloat = Field(
+        default=0.01, description="Monaghan artificial viscosity alpha [-]"
+    )
+    density_diffusion: NonNegativeFloat = Field(
+        default=0.1,
+        description="delta-SPH density diffusion coefficient delta (Molteni & Colagrossi 2009) [-]",
+    )
+    integrator: Literal["symplectic", "predictor_corrector"] = Field(
+        default="symplectic", description="time integrator"
+    )
+    boundary: Literal["wall_force", "dynamic_particles"] = Field(
+        default="dynamic_particles",
+        description="default boundary method of wall bodies (see sphcli/physics/boundary.py)",
+    )
+    reorder_interval: int = Field(
+        default=50, ge=1, description="steps between re-sorting particles by cell"
+    )
+    wall_force_strength: PositiveFloat = Field(
+        default=0.05, description="repulsive wall-force coefficient K in units of c_s^2 [-]"
+    )
+    gravity_ramp: NonNegativeFloat = Field(
+        default=0.0,
+        description="time over which gravity is ramped in smoothly from zero, for settling [s]",
+    )
+    viscosity_eta: PositiveFloat = Field(
+        default=0.01,
+        description="eta^2 = viscosity_eta h^2 in the denominator of the viscous term [-]",
+    )
+
+
+# ---------------------------------------------------------------------------- probes
+
+
+class _ProbeBase(CaseModel):
+    name: Name = Field(description="unique probe name; output probes/<name>.csv")
+    interval: PositiveFloat | None = Field(
+        default=None, description="simulated time between samples [s]; default every step"
+    )
+
+
+class PointProbe(_ProbeBase):
+    """SPH-interpolated fields at a point (Shepard-normalised, fluid neighbours only)."""
+
+    type: Literal["point"] = Field(default="point", description="probe: point")
+    position: Vector = Field(description="sample point [m]")
+    fields: list[Literal["pressure", "density", "velocity"]] = Field(
+        default_factory=lambda: ["velocity", "pressure", "density"],
+        min_length=1,
+        description="fields sampled",
+    )
+
+
+class GaugeProbe(_ProbeBase):
+    """Free-surface elevation along -gravity."""
+
+    type: Literal["gauge"] = Field(default="gauge", description="probe: gauge")
+    position: Vector = Field(description="horizontal position: 2D [x], 3D [x, y] [m]")
+
+
+class ExtentProbe(_ProbeBase):
+    """Min and max of a material's particle coordinate along an axis."""
+
+    type: Literal["extent"] = Field(default="extent", description="probe: extent")
+    material: Name = Field(description="material whose particles are measured")
+    axis: Literal["x", "y", "z"] = Field(description="coordinate axis")
+
+
+class BodyProbe(_ProbeBase):
+    """Position, velocity and force of a rigid body or moving wall."""
+
+    type: Literal["body"] = Field(default="body", description="probe: body")
+    body: Name = Field(description="name of the body")
+
+
+class TotalsProbe(_ProbeBase):
+    """Mass, kinetic energy and particle count (of one material or all)."""
+
+    type: Literal["totals"] = Field(default="totals", description="probe: totals")
+    material: Name | None = Field(default=None, description="material; default all")
+
+
+Probe = Annotated[
+    Union[PointProbe, GaugeProbe, ExtentProbe, BodyProbe, TotalsProbe],  # noqa: UP007
+    Field(discriminator="type"),
+]
+
+# ---------------------------------------------------------------------------- case
+
+
+def _shape_checks(shape: Any, loc: Loc, dim: int, errors: list) -> None:
+    if isinstance(shape, BoxShape | InletBox):
+        _vector(errors, loc + ("min",), shape.min, dim)
+        _vector(errors, loc + ("max",), shape.max, dim)
+    elif isinstance(shape, SphereShape):
+        _vector(errors, loc + ("center",), shape.center, dim)
+    elif isinstance(shape, CylinderShape):
+        if dim != 3:
+            errors.append((loc + ("type",), "a cylinder is 3D only (use a box in 2D)"))
+        else:
+            _vector(errors, loc + ("center",), shape.center, dim)
+            _vector(errors, loc + ("axis",), shape.axis, dim)
+    elif isinstance(shape, PolygonShape):
+        if dim != 2:
+            errors.append((loc + ("type",), "a polygon is 2D only (use a mesh in 3D)"))
+        else:
+            for i, point in enumerate(shape.points):
+                _vector(errors, loc + ("points", i), point, dim)
+    elif isinstance(shape, MeshShape):
+        if isinstance(shape.scale, list):
+            _vector(errors, loc + ("scale",), shape.scale, dim)
+        _vector(errors, loc + ("translate",), shape.translate, dim)
+        if shape.rotate is not None and len(shape.rotate) != 3:
+            errors.append(
+                (loc + ("rotate",), f"expected 3 angles (about x, y, z), got {len(shape.rotate)}")
+            )
+        if shape.translate is None:
+            shape.translate = [0.0] * dim
+        if shape.rotate is None:
+            shape.rotate = [0.0, 0.0, 0.0]
+    elif isinstance(shape, HeightmapShape):
+        _vector(errors, loc + ("origin",), shape.origin, dim)
+        if isinstance(shape.cell, list):
+            _vector(errors, loc + ("cell",), shape.cell, dim - 1, dim)
+    elif isinstance(shape, UnionShape | DifferenceShape):
+        for i, part in enumerate(shape.shapes):
+            _shape_checks(part, loc + ("shapes", i), dim, errors)
+
+
+def _motion_checks(motion: Any, loc: Loc, dim: int, errors: list) -> None:
+    if isinstance(motion, LinearMotion):
+        _vector(errors, loc + ("velocity",), motion.velocity, dim)
+    elif isinstance(motion, RotationMotion):
+        _vector(errors, loc + ("center",), motion.center, dim)
+        if dim == 2 and motion.axis is not None:
+            errors.append((loc + ("axis",), "axis is for 3D only; a 2D rotation is about z"))
+        elif dim == 3:
+            if motion.axis is None:
+                motion.axis = [0.0, 0.0, 1.0]
+            elif len(motion.axis) != 3:
+                _vector(errors, loc + ("axis",), motion.axis, dim)
+            elif not any(motion.axis):
+                errors.append((loc + ("axis",), "axis must not be the zero vector"))
+    elif isinstance(motion, OscillationMotion):
+        _vector(errors, loc + ("direction",), motion.direction, dim)
+
+
+class Case(CaseModel):
+    """One simulation case: the root of the YAML file."""
+
+    name: Name = Field(description="case name; also the default run-directory name")
+    description: str = Field(default="", description="free text")
+    dimensions: Literal[2, 3] = Field(description="2 or 3; every vector has this many entries")
+    domain: Domain = Field(description="simulated region")
+    particles: Particles = Field(description="particle spacing and kernel")
+    gravity: Vector | None = Field(
+        default=None, description="body acceleration [m/s^2]; default zeros"
+    )
+    materials: dict[Name, Material] = Field(
+        min_length=1, description="material name -> material; `type` selects the model"
+    )
+    bodies: list[Body] = Field(min_length=1, description="fluid, solid and wall bodies")
+    inlets: list[Inlet] = Field(default_factory=list, description="inflow surfaces")
+    time: TimeControl = Field(description="simulated time and time-step control")
+    output: Output = Field(description="frames")
+    probes: list[Probe] = Field(default_factory=list, description="time-series probes")
+    checkpoint: Checkpoint = Field(default_factory=Checkpoint, description="restart files")
+    numerics: Numerics = Field(default_factory=Numerics, description="scheme settings")
+
+    _source: Path | None = PrivateAttr(default=None)
+    _base_dir: Path = PrivateAttr(default_factory=Path.cwd)
+    _lines: dict = PrivateAttr(default_factory=dict)
+
+    @property
+    def source_path(self) -> Path | None:
+        """The case file this case was loaded from (None for one built in code)."""
+        return self._source
+
+    @property
+    def base_dir(self) -> Path:
+        """The folder that relative paths inside the case resolve against."""
+        return self._base_dir
+
+    def resolve_path(self, relative: str | Path) -> Path:
+        """A path of the case (mesh, table, heightmap) resolved against ``base_dir``."""
+        path = Path(relative).expanduser()
+        return path if path.is_absolute() else self._base_dir / path
+
+    @property
+    def h(self) -> float:
+        """Smoothing length [m]."""
+        return self.particles.h
+
+    def body(self, name: str) -> Body:
+        """The body of that name."""
+        for body in self.bodies:
+            if body.name == name:
+                return body
+        raise KeyError(name)
+
+    def boundary_method(self, body: Body) -> str:
+        """The boundary method of a wall body (its own, or ``numerics.boundary``)."""
+        return body.boundary.method or self.numerics.boundary
+
+    @model_validator(mode="after")
+    def _whole_case(self) -> Case:
+        dim = self.dimensions
+        errors: list[tuple[Loc, str]] = []
+
+        # domain
+        _vector(errors, ("domain", "min"), self.domain.min, dim)
+        _vector(errors, ("domain", "max"), self.domain.max, dim)
+        if len(self.domain.min) == len(self.domain.max) == dim:
+            for i in range(dim):
+                if not self.domain.min[i] < self.domain.max[i]:
+                    errors.append(
+                        (
+                            ("domain", "max"),
+                            f"max must be above min on every axis ({AXES[i]}:"
+                            f" {self.domain.min[i]} >= {self.domain.max[i]})",
+                        )
+                    )
+                    break
+        if self.domain.periodic is None:
+            self.domain.periodic = [False] * dim
+        elif len(self.domain.periodic) != dim:
+            errors.append(
+                (
+                    ("domain", "periodic"),
+                    f"expected {dim} true/false entries (dimensions: {dim}),"
+                    f" got {len(self.domain.periodic)}",
+                )
+            )
+        if self.gravity is None:
+            self.gravity = [0.0] * dim
+        _vector(errors, ("gravity",), self.gravity, dim)
+
+        material_names = list(self.materials)
+
+        def material_ref(loc: Loc, name: str | None, kind: str | None = None) -> None:
+            if name is None:
+                return
+            if name not in self.materials:
+                errors.append(
+                    (
+                        loc,
+                        f"no material named {name!r} in materials"
+                        f"{_did_you_mean(name, material_names)}"
+                        f" (defined: {', '.join(material_names)})",
+                    )
+                )
+            elif kind is not None and self.materials[name].type != kind:
+                errors.append(
+                    (
+                        loc,
+                        f"material {name!r} is a {self.materials[name].type} material,"
+                        f" a {kind} material is needed here",
+                    )
+                )
+
+        # bodies
+        body_names = [b.name for b in self.bodies]
+        seen: set[str] = set()
+        for i, body in enumerate(self.bodies):
+            loc: Loc = ("bodies", i)
+            if body.name in seen:
+                errors.append((loc + ("name",), f"duplicate body name {body.name!r}"))
+            seen.add(body.name)
+            material_ref(loc + ("material",), body.material, MATERIAL_ROLES.get(body.role))
+            _shape_checks(body.shape, loc + ("shape",), dim, errors)
+            for j, face in enumerate(body.open_faces):
+                if AXES.index(face[1]) >= dim:
+                    errors.append(
+                        (loc + ("open_faces", j), f"face {face!r} does not exist in {dim}D")
+                    )
+            _vector(errors, loc + ("initial", "velocity"), body.initial.velocity, dim)
+            if body.motion is not None:
+                _motion_checks(body.motion, loc + ("motion",), dim, errors)
+
+        # inlets
+        seen = set()
+        for i, inlet in enumerate(self.inlets):
+            loc = ("inlets", i)
+            if inlet.name in seen:
+                errors.append((loc + ("name",), f"duplicate inlet name {inlet.name!r}"))
+            seen.add(inlet.name)
+            material_ref(loc + ("material",), inlet.material, "fluid")
+            _shape_checks(inlet.shape, loc + ("shape",), dim, errors)
+            _vector(errors, loc + ("velocity",), inlet.velocity, dim)
+
+        if not any(b.role == "fluid" for b in self.bodies) and not self.inlets:
+            errors.append((("bodies",), "no fluid: give a body with role fluid, or an inlet"))
+
+        # probes
+        seen = set()
+        for i, probe in enumerate(self.probes):
+            loc = ("probes", i)
+            if probe.name in seen:
+                errors.append((loc + ("name",), f"duplicate probe name {probe.name!r}"))
+            seen.add(probe.name)
+            if isinstance(probe, PointProbe):
+                _vector(errors, loc + ("position",), probe.position, dim)
+            elif isinstance(probe, GaugeProbe):
+                _vector(errors, loc + ("position",), probe.position, dim - 1, dim)
+            elif isinstance(probe, ExtentProbe):
+                material_ref(loc + ("material",), probe.material)
+                if AXES.index(probe.axis) >= dim:
+                    errors.append(
+                        (loc + ("axis",), f"axis {probe.axis!r} does not exist in {dim}D")
+                    )
+            elif isinstance(probe, BodyProbe):
+                if probe.body not in body_names:
+                    errors.append(
+                        (
+                            loc + ("body",),
+                            f"no body named {probe.body!r}{_did_you_mean(probe.body, body_names)}"
+                            f" (defined: {', '.join(body_names)})",
+                        )
+                    )
+            elif isinstance(probe, TotalsProbe):
+                material_ref(loc + ("material",), probe.material)
+
+        if self.output.directory is None:
+            self.output.directory = f"runs/{self.name}"
+
+        if errors:
+            raise PydanticCustomError(
+                "case_check", "{message}", {"message": errors[0][1], "errors": errors}
+            )
+        return self
+
+
+# ---------------------------------------------------------------------------- schema
+
+
+def case_json_schema() -> dict:
+    """The JSON schema of a case file (for editors: yaml-language-server)."""
+    schema = Case.model_json_schema()
+    schema.pop("title", None)
+    return {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "$id": "https://sphcli.invalid/schemas/case.schema.json",
+        "title": "sphcli case",
+        **schema,
+    }
+
+
+def case_json_schema_text() -> str:
+    """The schema as written to ``schemas/case.schema.json``."""
+    return json.dumps(case_json_schema(), indent=2, sort_keys=False) + "\n"
+
+
+def write_schema(path: Path = SCHEMA_PATH) -> Path:
+    """Rewrite the schema file (run after changing a model)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(case_json_schema_text(), encoding="utf-8")
+    return path
+
+
+if __name__ == "__main__":  # pragma: no cover
+    print(write_schema())

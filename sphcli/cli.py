@@ -1,0 +1,237 @@
+"""The ``sphcli`` command line (click).
+
+Exit status: 0 done; 2 the case or the command line is wrong (one message naming the
+file, the key path and what is expected); 3 the run diverged; 130 interrupted.
+"""
+
+import json
+import sys
+from pathlib import Path
+
+import click
+import numba
+import yaml
+
+from sphcli import __version__
+from sphcli.case import CaseError, case_from_dict, case_json_schema, load_case
+from sphcli.case.loader import case_data
+
+EXIT_USAGE = 2
+
+
+def _fail(message: str) -> None:
+    click.echo(f"error: {message}", err=True)
+    sys.exit(EXIT_USAGE)
+
+
+def _threads(threads: int | None) -> None:
+    if threads is None:
+        return
+    if not 1 <= threads <= numba.config.NUMBA_NUM_THREADS:
+        raise click.BadParameter(
+            f"expected 1 to {numba.config.NUMBA_NUM_THREADS} (the cores numba sees), "
+            f"given {threads}",
+            param_hint="--threads",
+        )
+    numba.set_num_threads(threads)
+
+
+def _load(case_file: str, overrides=(), end: float | None = None):
+    overrides = list(overrides)
+    if end is not None:
+        overrides.append(f"time.end={end!r}")
+    try:
+        return load_case(Path(case_file), overrides=overrides)
+    except CaseError as exc:
+        _fail(str(exc))
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, prog_name="sphcli")
+def main():
+    """sphcli: Smoothed Particle Hydrodynamics from a YAML case file.
+
+    \b
+    Typical use:
+      sphcli validate cases/dam_break_2d.yaml     check a case, see particle counts
+      sphcli run cases/dam_break_2d.yaml          run it (frames, probes, checkpoints)
+      sphcli restart runs/dam_break_2d            continue from the newest checkpoint
+      sphcli postprocess probes runs/dam_break_2d --plot
+    """
+
+
+@main.command()
+@click.argument("case_file", type=click.Path(dir_okay=False))
+@click.option(
+    "-o",
+    "--output",
+    "output_dir",
+    type=click.Path(file_okay=False),
+    help="run directory (default: output.directory of the case)",
+)
+@click.option(
+    "--set",
+    "overrides",
+    multiple=True,
+    metavar="KEY.PATH=VALUE",
+    help="override a case value, e.g. --set materials.water.viscosity=1e-2",
+)
+@click.option("--end", type=float, help="end time [s] (overrides time.end)")
+@click.option("--threads", type=int, help="numba threads (default: all cores)")
+@click.option("-q", "--quiet", is_flag=True, help="no progress line")
+def run(case_file, output_dir, overrides, end, threads, quiet):
+    """Fill particles for CASE_FILE and run it."""
+    from sphcli.runner import start_run
+
+    _threads(threads)
+    case = _load(case_file, overrides, end)
+    try:
+        status = start_run(case, Path(output_dir) if output_dir else None, quiet=quiet)
+    except CaseError as exc:
+        _fail(str(exc))
+    sys.exit(status)
+
+
+@main.command()
+@click.argument("run_dir", type=click.Path(file_okay=False))
+@click.option(
+    "--checkpoint",
+    type=click.Path(dir_okay=False),
+    help="checkpoint file (default: the newest in RUN_DIR/checkpoints)",
+)
+@click.option("--end", type=float, help="new end time [s]")
+@click.option("--force", is_flag=True, help="restart even if case.yaml changed")
+@click.option("--threads", type=int, help="numba threads (default: all cores)")
+@click.option("-q", "--quiet", is_flag=True, help="no progress line")
+def restart(run_dir, checkpoint, end, force, threads, quiet):
+    """Continue the run in RUN_DIR from a checkpoint."""
+    from sphcli.runner import RestartError, restart_run
+
+    _threads(threads)
+    try:
+        status = restart_run(
+            Path(run_dir),
+            Path(checkpoint) if checkpoint else None,
+            end=end,
+            force=force,
+            quiet=quiet,
+        )
+    except (CaseError, RestartError) as exc:
+        _fail(str(exc))
+    sys.exit(status)
+
+
+@main.command()
+@click.argument("case_file", type=click.Path(dir_okay=False))
+@click.option(
+    "--set", "overrides", multiple=True, metavar="KEY.PATH=VALUE", help="override a case value"
+)
+def validate(case_file, overrides):
+    """Check CASE_FILE without running; print particle counts, h, dt and memory."""
+    from sphcli.setup import build_config, build_state
+    from sphcli.solver.simulation import Simulation
+
+    case = _load(case_file, overrides)
+    try:
+        config = build_config(case)
+        state = build_state(case, config)
+    except CaseError as exc:
+        _fail(str(exc))
+    sim = Simulation(config, state)
+    click.echo(f"{case_file}: valid ({case.dimensions}D case {case.name!r})")
+    for i, body in enumerate(case.bodies):
+        count = sum(int((ps["body"] == i).sum()) for ps in state.sets.values())
+        click.echo(f"  body {body.name:<16} {body.role:<6} {count:>10} particles")
+    total = state.particle_count()
+    nbytes = sum(a.nbytes for ps in state.sets.values() for a in ps.arrays.values())
+    click.echo(f"  total {total} particles, state {nbytes / 2**20:.1f} MiB")
+    click.echo(
+        f"  h = {config.h:.4g} m, support = {config.support:.4g} m, "
+        f"c_s = {config.c_max:.4g} m/s, initial dt = {sim.state.dt:.3e} s"
+    )
+    steps = case.time.end / sim.state.dt
+    click.echo(f"  about {steps:.3g} steps to t = {case.time.end:g} s at the initial dt")
+
+
+@main.command()
+def schema():
+    """Print the JSON schema of case files."""
+    click.echo(json.dumps(case_json_schema(), indent=2))
+
+
+@main.group()
+def postprocess():
+    """Probe time series and pictures from the frames of a run."""
+
+
+def _run_case(run_dir: Path):
+    case_yaml = run_dir / "case.yaml"
+    if not case_yaml.exists():
+        _fail(f"{run_dir}: not a run directory (no case.yaml)")
+    try:
+        return load_case(case_yaml, check_resources=False)
+    except CaseError as exc:
+        _fail(str(exc))
+
+
+@postprocess.command("probes")
+@click.argument("run_dir", type=click.Path(file_okay=False, exists=True))
+@click.option(
+    "--probes",
+    "probes_file",
+    type=click.Path(dir_okay=False, exists=True),
+    help="YAML file with a `probes:` list (default: the case's own probes)",
+)
+@click.option("--plot", is_flag=True, help="also write a PNG per probe")
+def postprocess_probes(run_dir, probes_file, plot):
+    """Evaluate probes on the saved frames into RUN_DIR/postprocess/."""
+    from sphcli.io.probes import evaluate_on_frames
+    from sphcli.plots import plot_probe_csv
+    from sphcli.setup import build_config, probe_context
+
+    root = Path(run_dir)
+    case = _run_case(root)
+    if probes_file:
+        try:
+            loaded = yaml.safe_load(Path(probes_file).read_text())
+        except yaml.YAMLError as exc:
+            _fail(f"{probes_file}: not valid YAML: {exc}")
+        probes = loaded.get("probes") if isinstance(loaded, dict) else loaded
+        data = case_data(case)
+        data["probes"] = probes
+        try:
+            case = case_from_dict(
+                data, source=probes_file, base_dir=case.base_dir, check_files=False
+            )
+        except CaseError as exc:
+            _fail(str(exc))
+    ctx = probe_context(case, build_config(case))
+    out = root / "postprocess"
+    written = evaluate_on_frames(root, case.probes, ctx, out_dir=out)
+    for name, path in written.items():
+        click.echo(f"{name}: {path}")
+        if plot:
+            click.echo(f"{name}: {plot_probe_csv(path)}")
+
+
+@postprocess.command("render")
+@click.argument("run_dir", type=click.Path(file_okay=False, exists=True))
+@click.option(
+    "--field",
+    default="velocity",
+    show_default=True,
+    help="frame field to colour by (vectors show their magnitude)",
+)
+@click.option("--times", multiple=True, type=float, help="times to render (default: all frames)")
+def postprocess_render(run_dir, field, times):
+    """PNG pictures of a field from the frames of RUN_DIR into RUN_DIR/render/."""
+    from sphcli.plots import render_frames
+
+    root = Path(run_dir)
+    case = _run_case(root)
+    try:
+        paths = render_frames(root, case.dimensions, field, list(times) or None)
+    except KeyError as exc:
+        _fail(str(exc.args[0]))
+    for p in paths:
+        click.echo(str(p))

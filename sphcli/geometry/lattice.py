@@ -1,0 +1,175 @@
+"""The particle lattice, fills of shapes and wall-particle bands.
+
+Lattice convention: points at ``origin + (k + 1/2) * spacing`` for integer k in every
+axis, with ``origin`` the domain's min corner. A box ``[0, a]`` filled at spacing dx gets
+points at dx/2, 3dx/2, ...; the wall layers behind its faces sit at -dx/2, -3dx/2, ...,
+exactly one spacing from the nearest fluid particles.
+
+Large regions are processed in slabs of at most ``_BLOCK`` lattice points, so memory
+stays bounded by the output.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from sphcli.geometry.shapes import Box, GeometryError, Shape
+
+__all__ = ["lattice_points", "fill_points", "wall_band", "remove_close"]
+
+_BLOCK = 1 << 20
+_EPS = 1e-9  # relative tolerance (in spacings) for points exactly on a box bound
+
+
+def _index_range(lo, hi, spacing, origin) -> tuple[np.ndarray, np.ndarray]:
+    """Integer k ranges [kmin, kmax] per axis with origin + (k + 1/2) s in [lo, hi]."""
+    kmin = np.ceil((lo - origin) / spacing - 0.5 - _EPS).astype(np.int64)
+    kmax = np.floor((hi - origin) / spacing - 0.5 + _EPS).astype(np.int64)
+    return kmin, kmax
+
+
+def _slabs(lo, hi, spacing, origin) -> Iterator[np.ndarray]:
+    lo = np.asarray(lo, dtype=np.float64)
+    hi = np.asarray(hi, dtype=np.float64)
+    origin = np.broadcast_to(np.asarray(origin, dtype=np.float64), lo.shape)
+    s = np.broadcast_to(np.asarray(spacing, dtype=np.float64), lo.shape)
+    if np.any(s <= 0.0):
+        raise ValueError(f"spacing must be positive, got {spacing}")
+    kmin, kmax = _index_range(lo, hi, s, origin)
+    counts = kmax - kmin + 1
+    if np.any(counts <= 0):
+        return
+    per_slab = int(np.prod(counts[1:]))
+    step = max(1, _BLOCK // max(per_slab, 1))
+    rest = [np.arange(kmin[d], kmax[d] + 1) for d in range(1, lo.size)]
+    for k0 in range(int(kmin[0]), int(kmax[0]) + 1, step):
+        first = np.arange(k0, min(k0 + step, int(kmax[0]) + 1))
+        grids = np.meshgrid(first, *rest, indexing="ij")
+        k = np.stack([g.reshape(-1) for g in grids], axis=1)
+        yield origin + (k + 0.5) * s
+
+
+def lattice_points(lo, hi, spacing, origin) -> np.ndarray:
+    """All lattice points ``origin + (k + 1/2) * spacing`` in the closed box [lo, hi].
+
+    Built from integer index ranges (no accumulated floating drift); points on the box
+    bounds (to 1e-9 spacing) are included. ``spacing`` is a float or one per axis.
+    """
+    lo = np.asarray(lo, dtype=np.float64)
+    blocks = list(_slabs(lo, hi, spacing, origin))
+    return np.concatenate(blocks) if blocks else np.empty((0, lo.size))
+
+
+def fill_points(shape: Shape, spacing: float, origin) -> np.ndarray:
+    """Lattice points strictly inside ``shape`` (``contains``, i.e. ``sd < 0``)."""
+    lo, hi = shape.bounds()
+    out = [p[shape.contains(p)] for p in _slabs(lo, hi, spacing, origin)]
+    return np.concatenate(out) if out else np.empty((0, shape.dim))
+
+
+def _gradient(f, points: np.ndarray, step: float) -> np.ndarray:
+    g = np.empty_like(points)
+    for d in range(points.shape[1]):
+        e = np.zeros(points.shape[1])
+        e[d] = step
+        g[:, d] = (f(points + e) - f(points - e)) / (2.0 * step)
+    return g
+
+
+def wall_band(
+    shape: Shape,
+    spacing: float,
+    origin,
+    layers: int,
+    fluid_side: str = "inside",
+    open_faces: Sequence[str] = (),
+) -> tuple[np.ndarray, np.ndarray]:
+    """Wall (boundary) particles: lattice points behind the surface, and their normals.
+
+    The band is the lattice points on the non-fluid side within ``layers * spacing`` of
+    the surface, measured by ``shape.band_distance`` (the signed distance; per axis for
+    a box, so corners are complete): ``0 < d <= L`` for ``fluid_side="inside"`` (a
+    container) and ``-L <= d < 0`` for ``"outside"`` (an obstacle), ``L = layers *
+    spacing`` plus 1e-6 spacing so a point at exactly L is kept.
+
+    Normals are unit vectors from the wall into the fluid: ``-grad(sd)`` for inside,
+    ``+grad(sd)`` for outside, by central differences of ``shape.normal_distance``
+    with step ``1e-3 * spacing`` (zero where the gradient vanishes).
+
+    ``open_faces`` (box only, fluid inside; "+x", "-x", "+y", "-y", "+z", "-z"): band
+    points beyond the plane of an open face are left out, so for "+y" the side walls
+    stop at the top of the box.
+
+    Returns ``(points (n, dim), normals (n, dim))``.
+    """
+    if fluid_side not in ("inside", "outside"):
+        raise GeometryError(f"fluid_side must be 'inside' or 'outside', got {fluid_side!r}")
+    layers = int(layers)
+    if layers < 1:
+        raise GeometryError(f"layers must be at least 1, got {layers}")
+    open_faces = list(open_faces or ())
+    if open_faces:
+        if not isinstance(shape, Box):
+            raise GeometryError("open_faces apply to a box only")
+        if fluid_side != "inside":
+            raise GeometryError("open_faces apply to a box with the fluid inside")
+        for face in open_faces:
+            shape.beyond_face(np.zeros((0, shape.dim)), face)  # validates the name
+    spacing = float(spacing)
+    tol = 1e-6 * spacing
+    band = layers * spacing + tol
+    lo, hi = shape.bounds()
+    if fluid_side == "inside":
+        lo = lo - band
+        hi = hi + band
+    # shapes with their own (cheaper) unsigned distance, e.g. meshes, pre-select by it
+    prefilter = type(shape).unsigned_distance is not Shape.unsigned_distance
+    prefilter = prefilter and type(shape).band_distance is Shape.band_distance
+    pts = []
+    for p in _slabs(lo, hi, spacing, origin):
+        if prefilter:
+            p = p[shape.unsigned_distance(p) <= band]
+        d = shape.band_distance(p)
+        keep = (d > 0.0) & (d <= band) if fluid_side == "inside" else (d < 0.0) & (d >= -band)
+        p = p[keep]
+        for face in open_faces:
+            p = p[~shape.beyond_face(p, face, tol)]
+        pts.append(p)
+    points = np.concatenate(pts) if pts else np.empty((0, shape.dim))
+    if points.shape[0] == 0:
+        return points, np.empty((0, shape.dim))
+    field = shape.normal_distance
+    if prefilter and type(shape).normal_distance is Shape.normal_distance:
+        # the side of every band point is known: differentiate the cheaper |sd| instead
+        sign = 1.0 if fluid_side == "inside" else -1.0
+
+        def field(q):
+            return sign * shape.unsigned_distance(q)
+
+    g = _gradient(field, points, 1e-3 * spacing)
+    if fluid_side == "inside":
+        g = -g
+    norm = np.linalg.norm(g, axis=1)
+    normals = np.zeros_like(g)
+    ok = norm > 1e-12
+    normals[ok] = g[ok] / norm[ok, None]
+    return points, normals
+
+
+def remove_close(points: np.ndarray, others: np.ndarray, distance: float) -> np.ndarray:
+    """Mask of ``points`` farther than ``distance`` from every point of ``others``.
+
+    For "a fill leaves out lattice points nearer than half a spacing to a wall particle":
+    ``fill = fill[remove_close(fill, walls, 0.5 * dx)]``.
+    """
+    p = np.asarray(points, dtype=np.float64)
+    o = np.asarray(others, dtype=np.float64)
+    if p.shape[0] == 0:
+        return np.zeros(0, dtype=bool)
+    if o.shape[0] == 0:
+        return np.ones(p.shape[0], dtype=bool)
+    d, _ = cKDTree(o).query(p, k=1, distance_upper_bound=distance * (1.0 + 1e-12) + 1e-300)
+    return d > distance

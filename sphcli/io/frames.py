@@ -1,0 +1,300 @@
+"""Frames: one binary VTU file per output time plus a ParaView ``.pvd`` time series.
+
+Run-directory layout (CASE_FORMAT.md)::
+
+    <run_dir>/<name>.pvd                 lists every complete frame with its time
+    <run_dir>/frames/<name>_NNNNNN.vtu   all particle sets as vertex points
+
+Every frame holds the points of all particle sets concatenated (3 coordinates, 2D
+padded with z = 0), the requested fields under their case names (``velocity`` as a
+3-component vector, ``pressure``, ``density``, ``material``, ...), always ``kind``
+(which set a point belongs to, see ``SET_KINDS``) and ``id``, and the simulation time
+as VTK field data ``TIME`` (ParaView shows it as the time of a lone file).
+
+The VTU is written by a small writer of our own (inline base64 binary, no
+compression) because meshio's VTU writer drops field data, so ``TIME`` would be lost;
+the files are read back with meshio, which keeps them readable by any VTU consumer.
+Each file is written under a temporary name and renamed into place, and the pvd is
+rewritten the same way afterwards, so the pvd only ever lists complete files.
+"""
+
+from __future__ import annotations
+
+import base64
+import os
+import re
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import meshio
+import numpy as np
+
+#: kind number of the known particle sets; other sets follow in ``state.sets`` order
+SET_KINDS = ("fluid", "wall", "solid")
+
+#: case field name -> state array name (fields not listed use the same name)
+FIELD_ARRAYS = {"velocity": "v", "pressure": "p", "density": "rho"}
+
+#: state array name -> frame (case) name
+ARRAY_FIELDS = {a: f for f, a in FIELD_ARRAYS.items()}
+
+_VTK_TYPES = {
+    np.dtype(np.float64): "Float64",
+    np.dtype(np.float32): "Float32",
+    np.dtype(np.int64): "Int64",
+    np.dtype(np.int32): "Int32",
+    np.dtype(np.uint8): "UInt8",
+}
+_VTK_VERTEX = 1
+_TIME_RTOL = 1e-12
+
+
+def set_kinds(set_names) -> dict[str, int]:
+    """The ``kind`` number of each set: ``SET_KINDS`` first, unknown sets after, in order."""
+    kinds = {name: i for i, name in enumerate(SET_KINDS)}
+    nxt = len(SET_KINDS)
+    out = {}
+    for name in set_names:
+        if name not in kinds:
+            kinds[name] = nxt
+            nxt += 1
+        out[name] = kinds[name]
+    return out
+
+
+def kind_names(max_kind: int) -> dict[int, str]:
+    """Inverse of ``set_kinds`` for frames: kinds beyond ``SET_KINDS`` become ``kind<k>``."""
+    return {k: (SET_KINDS[k] if k < len(SET_KINDS) else f"kind{k}") for k in range(max_kind + 1)}
+
+
+def _within(t: float, limit: float) -> bool:
+    return t <= limit + _TIME_RTOL * max(abs(limit), abs(t))
+
+
+# ---------------------------------------------------------------------------- VTU
+
+
+def _data_array(name: str, data: np.ndarray) -> list[bytes]:
+    """The parts of one inline binary DataArray: a UInt64 byte count and the data,
+    base64-encoded as one stream (VTK's uncompressed inline layout)."""
+    data = np.ascontiguousarray(data)
+    if data.dtype.byteorder not in ("=", "|"):
+        data = data.astype(data.dtype.newbyteorder("="))
+    if data.dtype == np.bool_:
+        data = data.astype(np.uint8)
+    vtk_type = _VTK_TYPES.get(data.dtype)
+    if vtk_type is None:
+        data = data.astype(np.float64)
+        vtk_type = "Float64"
+    ncomp = f' NumberOfComponents="{data.shape[1]}"' if data.ndim == 2 else ""
+    raw = memoryview(data.reshape(-1).view(np.uint8))
+    header = np.uint64(len(raw)).tobytes()
+    # header plus one byte is 9 bytes, a whole number of base64 groups: the rest
+    # encodes on its own without copying the data into one buffer
+    head = f'<DataArray type="{vtk_type}" Name="{name}"{ncomp} format="binary">'
+    return [
+        head.encode(),
+        base64.b64encode(header + bytes(raw[:1])),
+        base64.b64encode(raw[1:]),
+        b"</DataArray>\n",
+    ]
+
+
+def write_vtu(path: str | os.PathLike, points: np.ndarray, point_data: dict, time: float) -> None:
+    """Write vertex points with point data and ``TIME`` field data as a binary VTU."""
+    points = np.ascontiguousarray(points, dtype=np.float64)
+    n = points.shape[0]
+    order = "LittleEndian" if sys.byteorder == "little" else "BigEndian"
+    parts = [
+        b'<?xml version="1.0"?>\n',
+        f'<VTKFile type="UnstructuredGrid" version="1.0" byte_order="{order}" '
+        'header_type="UInt64">\n<UnstructuredGrid>\n<FieldData>\n'.encode(),
+        *_data_array("TIME", np.array([time], dtype=np.float64)),
+        f'</FieldData>\n<Piece NumberOfPoints="{n}" NumberOfCells="{n}">\n'.encode(),
+        b"<PointData>\n",
+    ]
+    for key, value in point_data.items():
+        parts += _data_array(key, value)
+    parts += [b"</PointData>\n<Points>\n", *_data_array("Points", points), b"</Points>\n<Cells>\n"]
+    parts += _data_array("connectivity", np.arange(n, dtype=np.int64))
+    parts += _data_array("offsets", np.arange(1, n + 1, dtype=np.int64))
+    parts += _data_array("types", np.full(n, _VTK_VERTEX, dtype=np.uint8))
+    parts.append(b"</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n")
+    with open(path, "wb") as f:
+        f.writelines(parts)
+
+
+# ---------------------------------------------------------------------------- PVD
+
+
+def _read_pvd(pvd: Path) -> list[tuple[float, str]]:
+    if not pvd.is_file():
+        return []
+    root = ET.parse(pvd).getroot()
+    return [(float(ds.attrib["timestep"]), ds.attrib["file"]) for ds in root.iter("DataSet")]
+
+
+def _write_pvd(pvd: Path, entries: list[tuple[float, str]]) -> None:
+    lines = [
+        '<?xml version="1.0"?>',
+        '<VTKFile type="Collection" version="0.1">',
+        "  <Collection>",
+    ]
+    lines += [
+        f'    <DataSet timestep="{float(t)!r}" group="" part="0" file="{f}"/>' for t, f in entries
+    ]
+    lines += ["  </Collection>", "</VTKFile>", ""]
+    tmp = pvd.with_name(pvd.name + ".tmp")
+    tmp.write_text("\n".join(lines))
+    os.replace(tmp, pvd)
+
+
+# ---------------------------------------------------------------------------- writer
+
+
+class FrameWriter:
+    """Writes ``frames/<name>_<index:06d>.vtu`` and keeps ``<name>.pvd`` up to date.
+
+    ``fields`` are case field names (``velocity``, ``pressure``, ``density``,
+    ``material``, ``mass``, ``body``, ``id``, or any state array name). A field a set
+    lacks is written as NaN (float) or 0 (integer) for that set's points.
+    """
+
+    def __init__(self, run_dir: str | os.PathLike, name: str, fields: list[str]):
+        self.run_dir = Path(run_dir)
+        self.name = name
+        self.fields = list(dict.fromkeys(f for f in fields if f not in ("kind", "id")))
+        self.frames_dir = self.run_dir / "frames"
+        self.pvd_path = self.run_dir / f"{name}.pvd"
+        self.entries: list[tuple[float, str]] = []
+        self.index = 0
+        self._pattern = re.compile(rf"^{re.escape(name)}_(\d+)\.vtu$")
+
+    @classmethod
+    def resume(
+        cls, run_dir: str | os.PathLike, name: str, fields: list[str], time: float
+    ) -> FrameWriter:
+        """Continue the frames of a run restarted at ``time``.
+
+        Keeps the pvd entries with timestep <= ``time``, deletes the files of later
+        entries and any unlisted frame file of a higher index, and continues the
+        numbering after the kept frames.
+        """
+        w = cls(run_dir, name, fields)
+        kept, dropped = [], []
+        for t, f in _read_pvd(w.pvd_path):
+            (kept if _within(t, time) else dropped).append((t, f))
+        for _, f in dropped:
+            (w.run_dir / f).unlink(missing_ok=True)
+        w.entries = kept
+        indices = [w._index_of(Path(f).name) for _, f in kept]
+        w.index = max((i for i in indices if i is not None), default=-1) + 1
+        if w.frames_dir.is_dir():
+            for p in w.frames_dir.iterdir():
+                i = w._index_of(p.name)
+                if (i is not None and i >= w.index) or (
+                    p.name.startswith(f"{name}_") and p.name.endswith(".vtu.tmp")
+                ):
+                    p.unlink(missing_ok=True)
+        if w.pvd_path.is_file() or kept:
+            _write_pvd(w.pvd_path, kept)
+        return w
+
+    def _index_of(self, filename: str) -> int | None:
+        m = self._pattern.match(filename)
+        return int(m.group(1)) if m else None
+
+    def frame_data(self, state) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+        """The points (n, 3) and point data of a frame of ``state``."""
+        sets = list(state.sets.values())
+        kinds = set_kinds(state.sets)
+        n_total = sum(len(s) for s in sets)
+        dim = state.dim
+        points = np.zeros((n_total, 3), dtype=np.float64)
+        data: dict[str, np.ndarray] = {}
+        specs = []
+        for field in [*self.fields, "id"]:
+            key = FIELD_ARRAYS.get(field, field)
+            proto = next((s.arrays[key] for s in sets if key in s.arrays), None)
+            if proto is None:
+                raise KeyError(f"frame field {field!r}: no particle set has an array {key!r}")
+            vector = proto.ndim == 2
+            ncomp = 3 if vector and proto.shape[1] == dim else (proto.shape[1] if vector else 0)
+            shape = (n_total, ncomp) if vector else (n_total,)
+            integer = np.issubdtype(proto.dtype, np.integer)
+            fill = 0 if integer else np.nan
+            data[field] = np.full(shape, fill, dtype=np.int64 if integer else np.float64)
+            specs.append((field, key, vector))
+        kind = np.empty(n_total, dtype=np.int64)
+        start = 0
+        for s in sets:
+            n = len(s)
+            sl = slice(start, start + n)
+            if n:
+                points[sl, :dim] = s.arrays["x"]
+                kind[sl] = kinds[s.name]
+                for field, key, vector in specs:
+                    arr = s.arrays.get(key)
+                    if arr is None:
+                        continue
+                    if vector:
+                        data[field][sl, : arr.shape[1]] = arr
+                        if arr.shape[1] < data[field].shape[1]:
+                            data[field][sl, arr.shape[1] :] = 0.0
+                    else:
+                        data[field][sl] = arr
+            start += n
+        data["kind"] = kind
+        return points, data
+
+    def write(self, state) -> Path:
+        """Write the next frame of ``state``; returns the VTU path."""
+        self.frames_dir.mkdir(parents=True, exist_ok=True)
+        points, data = self.frame_data(state)
+        filename = f"{self.name}_{self.index:06d}.vtu"
+        path = self.frames_dir / filename
+        tmp = path.with_name(filename + ".tmp")
+        write_vtu(tmp, points, data, float(state.time))
+        os.replace(tmp, path)
+        self.entries.append((float(state.time), f"frames/{filename}"))
+        _write_pvd(self.pvd_path, self.entries)
+        self.index += 1
+        return path
+
+
+# ---------------------------------------------------------------------------- reading
+
+
+def list_frames(run_dir: str | os.PathLike, name: str | None = None) -> list[tuple[float, Path]]:
+    """``(time, vtu path)`` of every frame listed in the run's pvd (``<name>.pvd``).
+
+    Without ``name`` the run directory must hold one pvd (several: the first by name).
+    """
+    run_dir = Path(run_dir)
+    if name is not None:
+        pvd = run_dir / f"{name}.pvd"
+    else:
+        found = sorted(run_dir.glob("*.pvd"))
+        if not found:
+            return []
+        pvd = found[0]
+    return [(t, run_dir / f) for t, f in _read_pvd(pvd)]
+
+
+def read_frame(path: str | os.PathLike) -> tuple[float, dict[str, np.ndarray]]:
+    """Read a frame: ``(time, arrays)`` with ``x`` (n, 3), ``kind`` and the point data.
+
+    Point data keep their frame names (``velocity``, ``pressure``, ...). The time is
+    the ``TIME`` field data (NaN if the file has none).
+    """
+    mesh = meshio.read(path, file_format="vtu")
+    time = float("nan")
+    if "TIME" in mesh.field_data:
+        time = float(np.asarray(mesh.field_data["TIME"]).ravel()[0])
+    arrays = {"x": np.asarray(mesh.points, dtype=np.float64)}
+    for key, value in (mesh.point_data or {}).items():
+        arrays[key] = np.asarray(value)
+    if "kind" not in arrays:
+        arrays["kind"] = np.zeros(len(arrays["x"]), dtype=np.int64)
+    return time, arrays

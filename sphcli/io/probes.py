@@ -1,0 +1,472 @@
+"""Probes: time series of local or integral quantities, one CSV file per probe.
+
+The evaluation is a pure layer on a *snapshot*, a mapping ``set name -> {array name:
+array}`` with the state's array names (``x``, ``v``, ``rho``, ``p``, ``mass``,
+``material``, ``body``, ...). A snapshot comes from the live state
+(``snapshot_from_state``) or from a saved frame (``snapshot_from_frame``), so a probe
+evaluated live and one post-processed on frames agree at the frame times.
+
+Probe types (CASE_FORMAT.md), columns after ``time``:
+
+- ``point``: Shepard-normalised SPH interpolation from fluid neighbours,
+  f(r) = sum_b V_b f_b W(r - r_b, h) / sum_b V_b W(r - r_b, h), V_b = m_b / rho_b [m^d];
+  columns the requested fields (``velocity`` -> ``velocity_x`` ...). NaN without
+  neighbours.
+- ``gauge``: free-surface elevation [m] along -gravity at a horizontal position: the
+  kernel sum S(z) = sum_b V_b W is scanned up the vertical line in steps of spacing/4;
+  the surface is the highest z with S >= 1/2 (linear interpolation between samples),
+  as for a half-space whose kernel sum is 1/2 at its boundary. Column ``height``.
+- ``extent``: ``min``, ``max`` of a material's fluid particle coordinate [m].
+- ``totals``: ``mass`` [kg], ``kinetic_energy`` sum 1/2 m |v|^2 [J], ``particles``.
+- ``body``: mean position [m] and velocity [m/s] of the body's particles, the sum of
+  their ``force`` array [N] and its torque about the mean position [N m] (NaN where
+  no set has ``force``).
+
+A snapshot without ``mass`` or ``rho`` (a frame written without them) falls back to
+V_b = spacing^d, which is exact only on the initial lattice.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from sphcli.io.frames import FIELD_ARRAYS, kind_names, list_frames, read_frame
+from sphcli.physics.kernels import kernel_values, support_radius
+
+Snapshot = Mapping[str, Mapping[str, np.ndarray]]
+
+AXES = "xyz"
+_DUE_TOL = 1e-9  # fraction of an interval: a sample time reached up to round-off is due
+_TIME_RTOL = 1e-12
+
+
+@dataclass
+class ProbeContext:
+    """What probes need to know about the case.
+
+    ``h`` smoothing length [m], ``kernel`` id from ``physics.kernels``, ``spacing``
+    initial particle spacing [m], ``gravity`` [m/s^2], ``material_ids`` and
+    ``body_ids`` map case names to the per-particle ``material`` / ``body`` numbers.
+    """
+
+    dim: int
+    h: float
+    kernel: int
+    spacing: float
+    gravity: np.ndarray
+    material_ids: dict[str, int] = field(default_factory=dict)
+    body_ids: dict[str, int] = field(default_factory=dict)
+
+
+# ---------------------------------------------------------------------------- snapshots
+
+
+def snapshot_from_state(state) -> dict[str, dict[str, np.ndarray]]:
+    """A snapshot viewing the state's arrays (no copies)."""
+    return {name: pset.arrays for name, pset in state.sets.items()}
+
+
+def snapshot_from_frame(arrays: Mapping[str, np.ndarray], dim: int) -> dict[str, dict]:
+    """Split a frame (``read_frame`` arrays) by ``kind`` and rename to state array names.
+
+    Vectors of three components are trimmed to ``dim``.
+    """
+    kind = np.asarray(arrays["kind"])
+    names = kind_names(int(kind.max()) if kind.size else 0)
+    out: dict[str, dict[str, np.ndarray]] = {}
+    for k, set_name in names.items():
+        sel = kind == k
+        if not sel.any() and set_name not in ("fluid", "wall"):
+            continue
+        d = {}
+        for key, arr in arrays.items():
+            if key == "kind":
+                continue
+            arr = np.asarray(arr)[sel]
+            if arr.ndim == 2 and arr.shape[1] == 3:
+                arr = arr[:, :dim]
+            d[FIELD_ARRAYS.get(key, key)] = np.ascontiguousarray(arr)
+        out[set_name] = d
+    return out
+
+
+# ---------------------------------------------------------------------------- evaluation
+
+
+def _vec_columns(prefix: str, dim: int) -> list[str]:
+    return [f"{prefix}_{AXES[i]}" for i in range(dim)]
+
+
+def probe_columns(probe, ctx: ProbeContext) -> list[str]:
+    """The CSV columns of ``probe`` after ``time``."""
+    t = probe.type
+    if t == "point":
+        cols = []
+        for f in probe.fields:
+            cols += _vec_columns(f, ctx.dim) if f == "velocity" else [f]
+        return cols
+    if t == "gauge":
+        return ["height"]
+    if t == "extent":
+        return ["min", "max"]
+    if t == "totals":
+        return ["mass", "kinetic_energy", "particles"]
+    if t == "body":
+        cols = _vec_columns("position", ctx.dim) + _vec_columns("velocity", ctx.dim)
+        cols += _vec_columns("force", ctx.dim)
+        return cols + (_vec_columns("torque", 3) if ctx.dim == 3 else ["torque"])
+    raise ValueError(f"probe {probe.name!r}: unknown type {t!r}")
+
+
+def _fluid(snapshot: Snapshot) -> Mapping[str, np.ndarray]:
+    return snapshot.get("fluid", {})
+
+
+def _volumes(arrays: Mapping[str, np.ndarray], idx, ctx: ProbeContext) -> np.ndarray:
+    if "mass" in arrays and "rho" in arrays:
+        return arrays["mass"][idx] / arrays["rho"][idx]
+    return np.full(len(np.atleast_1d(idx)), ctx.spacing**ctx.dim)
+
+
+def _fluid_tree(snapshot: Snapshot, cache: dict | None) -> cKDTree | None:
+    """The KD tree of the fluid positions, built once per snapshot (kept in ``cache``)."""
+    if cache is not None and "fluid_tree" in cache:
+        return cache["fluid_tree"]
+    x = _fluid(snapshot).get("x")
+    tree = cKDTree(x) if x is not None and len(x) else None
+    if cache is not None:
+        cache["fluid_tree"] = tree
+    return tree
+
+
+def _point(probe, snapshot, ctx, cache) -> list[float]:
+    ncols = len(probe_columns(probe, ctx))
+    fluid = _fluid(snapshot)
+    tree = _fluid_tree(snapshot, cache)
+    pos = np.asarray(probe.position, dtype=float)
+    idx = []
+    if tree is not None:
+        idx = tree.query_ball_point(pos, support_radius(ctx.kernel, ctx.h))
+    if len(idx) == 0:
+        return [math.nan] * ncols
+    idx = np.asarray(idx, dtype=np.int64)
+    r = np.linalg.norm(fluid["x"][idx] - pos, axis=1)
+    w = _volumes(fluid, idx, ctx) * kernel_values(ctx.kernel, r, ctx.h, ctx.dim)
+    wsum = w.sum()
+    if not wsum > 0.0:
+        return [math.nan] * ncols
+    row: list[float] = []
+    for f in probe.fields:
+        key = FIELD_ARRAYS.get(f, f)
+        if key not in fluid:
+            n = ctx.dim if f == "velocity" else 1
+            row += [math.nan] * n
+            continue
+        vals = fluid[key][idx]
+        est = (w @ vals) / wsum
+        row += [float(e) for e in np.atleast_1d(est)]
+    return row
+
+
+def up_axis(gravity) -> tuple[int, float]:
+    """(axis, sign) of "up": the axis of the largest |gravity| component, against it.
+
+    Without gravity the last axis, positive, is up.
+    """
+    g = np.asarray(gravity, dtype=float)
+    if not np.any(g):
+        return len(g) - 1, 1.0
+    axis = int(np.argmax(np.abs(g)))
+    return axis, (-1.0 if g[axis] > 0 else 1.0)
+
+
+def _gauge(probe, snapshot, ctx, cache) -> list[float]:
+    fluid = _fluid(snapshot)
+    x = fluid.get("x")
+    if x is None or len(x) == 0:
+        return [math.nan]
+    axis, sign = up_axis(ctx.gravity[: ctx.dim])
+    horiz = [i for i in range(ctx.dim) if i != axis]
+    pos = np.asarray(probe.position, dtype=float)
+    radius = support_radius(ctx.kernel, ctx.h)
+    dh = x[:, horiz] - pos[: len(horiz)]
+    near = np.flatnonzero(np.einsum("ij,ij->i", dh, dh) < radius * radius)
+    if near.size == 0:
+        return [math.nan]
+    u = sign * x[near, axis]  # elevation along "up"
+    step = ctx.spacing / 4.0
+    nsamples = int(math.ceil((u.max() + radius - u.min()) / step)) + 1
+    z = u.min() + step * np.arange(nsamples)
+    vol = _volumes(fluid, near, ctx)
+    dh2 = np.einsum("ij,ij->i", dh[near], dh[near])
+    s = np.empty(nsamples)
+    chunk = max(1, 2_000_000 // max(near.size, 1))
+    for a in range(0, nsamples, chunk):
+        dz = z[a : a + chunk, None] - u[None, :]
+        r = np.sqrt(dz * dz + dh2[None, :])
+        s[a : a + chunk] = kernel_values(ctx.kernel, r, ctx.h, ctx.dim) @ vol
+    above = np.flatnonzero(s >= 0.5)
+    if above.size == 0:
+        return [math.nan]
+    i = int(above[-1])
+    # the scan ends a support radius above the highest particle, where S = 0
+    zs = z[i] + (s[i] - 0.5) / (s[i] - s[i + 1]) * step if i + 1 < nsamples else z[i]
+    return [float(sign * zs)]
+
+
+def _material_mask(arrays, probe, ctx) -> np.ndarray | None:
+    n = len(arrays["x"]) if "x" in arrays else 0
+    name = getattr(probe, "material", None)
+    if name is None:
+        return np.ones(n, dtype=bool)
+    if "material" not in arrays:
+        return None
+    return arrays["material"] == ctx.material_ids[name]
+
+
+def _extent(probe, snapshot, ctx, cache) -> list[float]:
+    fluid = _fluid(snapshot)
+    mask = _material_mask(fluid, probe, ctx) if "x" in fluid else None
+    if mask is None or not mask.any():
+        return [math.nan, math.nan]
+    c = fluid["x"][mask, AXES.index(probe.axis)]
+    return [float(c.min()), float(c.max())]
+
+
+def _totals(probe, snapshot, ctx, cache) -> list[float]:
+    fluid = _fluid(snapshot)
+    mask = _material_mask(fluid, probe, ctx) if "x" in fluid else None
+    if mask is None:
+        return [math.nan, math.nan, 0.0]
+    count = float(np.count_nonzero(mask))
+    if "mass" not in fluid:
+        return [math.nan, math.nan, count]
+    m = fluid["mass"][mask]
+    ke = math.nan
+    if "v" in fluid:
+        v = fluid["v"][mask]
+        ke = float(0.5 * np.dot(m, np.einsum("ij,ij->i", v, v)))
+    return [float(m.sum()), ke, count]
+
+
+def _body(probe, snapshot, ctx, cache) -> list[float]:
+    dim = ctx.dim
+    ntorque = 3 if dim == 3 else 1
+    bid = ctx.body_ids[probe.body]
+    xs, vs, fs = [], [], []
+    has_force = True
+    for arrays in snapshot.values():
+        if "body" not in arrays or "x" not in arrays:
+            continue
+        sel = arrays["body"] == bid
+        if not sel.any():
+            continue
+        xs.append(arrays["x"][sel])
+        vs.append(arrays["v"][sel] if "v" in arrays else np.full((sel.sum(), dim), np.nan))
+        if "force" in arrays:
+            fs.append(arrays["force"][sel])
+        else:
+            has_force = False
+    if not xs:
+        return [math.nan] * (3 * dim + ntorque)
+    x = np.concatenate(xs)
+    c = x.mean(axis=0)
+    v = np.concatenate(vs).mean(axis=0)
+    if has_force:
+        f = np.concatenate(fs)
+        force = f.sum(axis=0)
+        arm = x - c
+        if dim == 3:
+            torque = np.cross(arm, f).sum(axis=0)
+        else:
+            torque = np.array([np.sum(arm[:, 0] * f[:, 1] - arm[:, 1] * f[:, 0])])
+    else:
+        force = np.full(dim, np.nan)
+        torque = np.full(ntorque, np.nan)
+    return [float(a) for a in (*c, *v, *force, *torque)]
+
+
+_EVALUATORS = {
+    "point": _point,
+    "gauge": _gauge,
+    "extent": _extent,
+    "totals": _totals,
+    "body": _body,
+}
+
+
+def evaluate_probe(probe, snapshot: Snapshot, ctx: ProbeContext, cache: dict | None = None):
+    """The row values (after time) of ``probe`` on ``snapshot``.
+
+    ``cache`` (a fresh dict per snapshot) shares the fluid KD tree among the probes of
+    one sample.
+    """
+    try:
+        fn = _EVALUATORS[probe.type]
+    except KeyError:
+        raise ValueError(f"probe {probe.name!r}: unknown type {probe.type!r}") from None
+    return fn(probe, snapshot, ctx, cache)
+
+
+# ---------------------------------------------------------------------------- CSV
+
+
+def _fmt(v: float) -> str:
+    return repr(float(v))
+
+
+def _row(time: float, values) -> str:
+    return ",".join([_fmt(time), *(_fmt(v) for v in values)]) + "\n"
+
+
+def _keep_rows(path: Path, header: str, time: float | None) -> float | None:
+    """Rewrite ``path`` keeping the header and complete rows with time <= ``time``.
+
+    Returns the time of the last kept row (None when none). A file whose header
+    differs from ``header`` is started afresh.
+    """
+    kept, last = [], None
+    if path.is_file():
+        lines = path.read_text().splitlines(keepends=True)
+        if lines and lines[0].rstrip("\n") == header:
+            for line in lines[1:]:
+                if not line.endswith("\n"):
+                    break  # a row cut short by a crash
+                try:
+                    t = float(line.split(",", 1)[0])
+                except ValueError:
+                    break
+                if time is not None and t > time + _TIME_RTOL * max(abs(time), abs(t)):
+                    break
+                kept.append(line)
+                last = t
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(header + "\n" + "".join(kept))
+    os.replace(tmp, path)
+    return last
+
+
+class ProbeWriter:
+    """Samples probes on their schedules and appends rows to ``probes/<name>.csv``.
+
+    A probe with ``interval`` dt_p is due at the k-th sample time k dt_p (k = 0, 1,
+    ...): it samples at the first call with time >= k dt_p, then k jumps past the
+    current time, so late calls never produce two rows for one sample time.
+    ``interval`` None samples at every call. No probe writes two rows for one time.
+    """
+
+    def __init__(self, run_dir: str | os.PathLike, probes, ctx: ProbeContext, *, _resume_time=None):
+        self.run_dir = Path(run_dir)
+        self.probes = list(probes)
+        self.ctx = ctx
+        self.dir = self.run_dir / "probes"
+        self.dir.mkdir(parents=True, exist_ok=True)
+        self._files = {}
+        self._k: dict[str, int] = {}
+        self._last: dict[str, float | None] = {}
+        for probe in self.probes:
+            path = self.dir / f"{probe.name}.csv"
+            header = ",".join(["time", *probe_columns(probe, ctx)])
+            last = _keep_rows(path, header, _resume_time) if _resume_time is not None else None
+            if _resume_time is None:
+                path.write_text(header + "\n")
+            self._last[probe.name] = last
+            self._k[probe.name] = 0 if last is None else self._next_k(probe, last)
+            self._files[probe.name] = open(path, "a")  # noqa: SIM115 (kept open for the run)
+
+    @classmethod
+    def resume(cls, run_dir, probes, ctx: ProbeContext, time: float) -> ProbeWriter:
+        """Continue probe files of a run restarted at ``time``: rows after it are dropped
+        and each schedule continues after its last kept row."""
+        return cls(run_dir, probes, ctx, _resume_time=float(time))
+
+    @staticmethod
+    def _next_k(probe, time: float) -> int:
+        if probe.interval is None:
+            return 0
+        return math.floor(time / probe.interval + _DUE_TOL) + 1
+
+    def due(self, probe, time: float) -> bool:
+        last = self._last[probe.name]
+        if last is not None and time <= last:
+            return False
+        if probe.interval is None:
+            return True
+        return time / probe.interval >= self._k[probe.name] - _DUE_TOL
+
+    def sample(self, state) -> list[str]:
+        """Evaluate the probes due at ``state.time`` and append their rows; returns their names."""
+        time = float(state.time)
+        due = [p for p in self.probes if self.due(p, time)]
+        if not due:
+            return []
+        snapshot = snapshot_from_state(state)
+        cache: dict = {}
+        for probe in due:
+            values = evaluate_probe(probe, snapshot, self.ctx, cache)
+            f = self._files[probe.name]
+            f.write(_row(time, values))
+            f.flush()
+            self._last[probe.name] = time
+            self._k[probe.name] = self._next_k(probe, time)
+        return [p.name for p in due]
+
+    def close(self) -> None:
+        for f in self._files.values():
+            f.close()
+        self._files = {}
+
+    def __enter__(self) -> ProbeWriter:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def evaluate_on_frames(
+    run_dir: str | os.PathLike, probes, ctx: ProbeContext, out_dir: str | os.PathLike | None = None
+) -> dict[str, Path]:
+    """Evaluate ``probes`` on every saved frame of a run, writing ``<out_dir>/<name>.csv``
+    (default ``run_dir/probes``) in the live format; intervals are ignored (one row per
+    frame). Returns probe name -> CSV path."""
+    run_dir = Path(run_dir)
+    out = Path(out_dir) if out_dir is not None else run_dir / "probes"
+    out.mkdir(parents=True, exist_ok=True)
+    probes = list(probes)
+    rows: dict[str, list[str]] = {p.name: [] for p in probes}
+    for time, path in list_frames(run_dir):
+        t_file, arrays = read_frame(path)
+        t = t_file if not math.isnan(t_file) else time
+        snapshot = snapshot_from_frame(arrays, ctx.dim)
+        cache: dict = {}
+        for probe in probes:
+            rows[probe.name].append(_row(t, evaluate_probe(probe, snapshot, ctx, cache)))
+    paths = {}
+    for probe in probes:
+        path = out / f"{probe.name}.csv"
+        header = ",".join(["time", *probe_columns(probe, ctx)])
+        tmp = path.with_name(path.name + ".tmp")
+        tmp.write_text(header + "\n" + "".join(rows[probe.name]))
+        os.replace(tmp, path)
+        paths[probe.name] = path
+    return paths
+
+
+__all__ = [
+    "ProbeContext",
+    "ProbeWriter",
+    "Snapshot",
+    "evaluate_on_frames",
+    "evaluate_probe",
+    "probe_columns",
+    "snapshot_from_frame",
+    "snapshot_from_state",
+    "up_axis",
+]

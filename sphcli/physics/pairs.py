@@ -1,0 +1,33 @@
+"""Helpers shared by the pair loops of every physics module.
+
+The pair loops visit, for particle i in cell (cx, cy, cz), the 3^d cells around it.
+``wrap_cell`` turns a neighbour cell coordinate into a valid one, or reports that it
+lies outside a non-periodic grid; on a periodic axis it returns the shift to add to
+the separation x_i - x_j so that the nearest image is used.
+"""
+
+from numba import njit
+
+
+@njit(cache=True, inline="always")
+def wrap_cell(k, n, period):
+    """(cell coordinate, separation shift [m], inside) for coordinate ``k`` of ``n``."""
+    if k < 0:
+        if period > 0.0:
+            return k + n, period, True
+        return k, 0.0, False
+    if k >= n:
+        if period > 0.0:
+            return k - n, -period, True
+        return k, 0.0, False
+    return k, 0.0, True
+
+
+@njit(cache=True, inline="always")
+def cell_coords(c, ncell):
+    """(cx, cy, cz) of the flat cell index ``c``."""
+    nx = ncell[0]
+    ny = ncell[1]
+    cx = c % nx
+    rest = c // nx
+    return cx, rest % ny, rest // ny

@@ -1,0 +1,420 @@
+"""A run on disk: run directory, frames, probes, checkpoints, progress, signals.
+
+``start_run`` fills particles and runs a case from t = 0; ``restart_run`` continues a
+run directory from a checkpoint. Both return an exit status (CASE_FORMAT.md):
+0 done, 3 diverged, 130 interrupted (a checkpoint is written first).
+
+Output schedules: a frame, probe sample or checkpoint is due at the first step that
+reaches its next multiple of the interval. Schedules are derived from what is on disk
+(the pvd, probe CSVs, checkpoint time), so a restart continues them without duplicates
+or gaps, and output never changes the state: a restarted run ends bit for bit where the
+uninterrupted one does.
+"""
+
+import json
+import logging
+import math
+import os
+import signal
+import time
+from dataclasses import dataclass, field
+from datetime import UTC, datetime
+from pathlib import Path
+
+import numba
+from rich.console import Console
+from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+from sphcli import __version__
+from sphcli.case.loader import case_hash, dump_case, load_case
+from sphcli.case.models import Case
+from sphcli.io.checkpoints import CheckpointManager, read_checkpoint
+from sphcli.io.frames import FrameWriter, list_frames
+from sphcli.io.probes import ProbeWriter
+from sphcli.setup import build_config, build_state, probe_context
+from sphcli.solver.simulation import Diverged, Simulation, StepInfo
+
+EXIT_DONE = 0
+EXIT_DIVERGED = 3
+EXIT_INTERRUPTED = 130
+
+log = logging.getLogger("sphcli")
+
+
+class Schedule:
+    """Next due time of an output with a fixed interval [s]."""
+
+    def __init__(self, interval: float | None, next_time: float):
+        self.interval = interval
+        self.next_time = next_time
+
+    @classmethod
+    def after(cls, interval: float | None, last_time: float | None) -> "Schedule":
+        """The schedule whose last event was at ``last_time`` (None: never, due at 0)."""
+        if interval is None:
+            return cls(None, math.inf)
+        if last_time is None:
+            return cls(interval, 0.0)
+        k = math.floor(last_time / interval * (1.0 + 1e-12) + 1e-9) + 1
+        return cls(interval, k * interval)
+
+    def due(self, t: float) -> bool:
+        if t + 1e-9 * (self.interval or 0.0) >= self.next_time:
+            k = math.floor(t / self.interval * (1.0 + 1e-12) + 1e-9) + 1
+            self.next_time = k * self.interval
+            return True
+        return False
+
+
+@dataclass
+class RunFiles:
+    """The run directory layout of CASE_FORMAT.md."""
+
+    root: Path
+    name: str
+
+    @property
+    def case_yaml(self) -> Path:
+        return self.root / "case.yaml"
+
+    @property
+    def run_json(self) -> Path:
+        return self.root / "run.json"
+
+    @property
+    def log(self) -> Path:
+        return self.root / "run.log"
+
+    @property
+    def checkpoints(self) -> Path:
+        return self.root / "checkpoints"
+
+
+@dataclass
+class RunRecord:
+    """What ``run.json`` holds; rewritten atomically at start, each checkpoint and end."""
+
+    files: RunFiles
+    data: dict = field(default_factory=dict)
+
+    def write(self, **updates) -> None:
+        self.data.update(updates)
+        tmp = self.files.run_json.with_suffix(".json.tmp")
+        tmp.write_text(json.dumps(self.data, indent=2) + "\n")
+        os.replace(tmp, self.files.run_json)
+
+
+def _now() -> str:
+    return datetime.now(UTC).isoformat(timespec="seconds")
+
+
+def _setup_logging(path: Path) -> logging.Handler:
+    handler = logging.FileHandler(path, mode="a")
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
+    log.addHandler(handler)
+    log.setLevel(logging.INFO)
+    return handler
+
+
+def _derived_header(case: Case, sim: Simulation) -> str:
+    cfg = sim.config
+    lines = [
+        "# case as run by sphcli (defaults and overrides resolved); derived constants:",
+        f"#   smoothing length h = {cfg.h:.6g} m, kernel support = {cfg.support:.6g} m",
+    ]
+    for i, name in enumerate(cfg.materials.names):
+        lines.append(
+            f"#   {name}: sound speed c_s = {cfg.materials.sound_speed[i]:.6g} m/s, "
+            f"particle mass = {cfg.materials.rho0[i] * cfg.spacing**cfg.dim:.6g} kg"
+        )
+    lines.append(f"#   initial dt = {sim.state.dt:.6g} s")
+    return "\n".join(lines) + "\n"
+
+
+def _body_counts(case: Case, sim: Simulation) -> dict[str, int]:
+    counts = {b.name: 0 for b in case.bodies}
+    for ps in sim.state.sets.values():
+        for i, b in enumerate(case.bodies):
+            counts[b.name] += int((ps["body"] == i).sum())
+    return counts
+
+
+class _Interrupt:
+    """SIGINT/SIGTERM set a flag; the loop stops after the current step."""
+
+    def __init__(self):
+        self.signal: int | None = None
+        self._previous = {}
+
+    def __enter__(self):
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            self._previous[sig] = signal.signal(sig, self._handle)
+        return self
+
+    def _handle(self, signum, frame):
+        self.signal = signum
+
+    def __exit__(self, *exc):
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+
+
+class Run:
+    """One run directory driven to an end time."""
+
+    def __init__(
+        self,
+        case: Case,
+        sim: Simulation,
+        files: RunFiles,
+        record: RunRecord,
+        frames: FrameWriter,
+        probes: ProbeWriter,
+        checkpoints: CheckpointManager,
+        quiet: bool,
+    ):
+        self.case = case
+        self.sim = sim
+        self.files = files
+        self.record = record
+        self.frames = frames
+        self.probes = probes
+        self.checkpoints = checkpoints
+        self.quiet = quiet
+        state = sim.state
+        frame_times = [t for t, _ in list_frames(files.root)] if files.root.exists() else []
+        self.frame_schedule = Schedule.after(
+            case.output.interval, frame_times[-1] if frame_times else None
+        )
+        last_ckpt = state.time if state.step > 0 else None
+        self.checkpoint_schedule = Schedule.after(case.checkpoint.interval, last_ckpt)
+        if last_ckpt is None and case.checkpoint.interval is not None:
+            self.checkpoint_schedule.next_time = case.checkpoint.interval
+
+    def _meta(self) -> dict:
+        return {
+            "version": __version__,
+            "case_hash": case_hash(self.case),
+            "threads": numba.get_num_threads(),
+        }
+
+    def _output(self, t: float) -> None:
+        self.probes.sample(self.sim.state)
+        if self.frame_schedule.due(t):
+            self.frames.write(self.sim.state)
+            st = self.sim.state
+            log.info(
+                "t = %.6g s  step %d  dt = %.3e s  particles %d",
+                st.time,
+                st.step,
+                st.dt,
+                st.particle_count(),
+            )
+        if self.checkpoint_schedule.due(t):
+            self._checkpoint()
+
+    def _checkpoint(self) -> Path:
+        path = self.checkpoints.write(self.sim.state, self._meta())
+        self.record.write(
+            steps=self.sim.state.step,
+            time=self.sim.state.time,
+            counters=dict(self.sim.state.counters),
+            last_checkpoint=path.name,
+        )
+        return path
+
+    def execute(self, end: float) -> int:
+        """Run to ``end``; returns the exit status."""
+        sim = self.sim
+        st = sim.state
+        start_step = st.step
+        wall0 = time.perf_counter()
+        if st.step == 0:
+            self._output(st.time)
+        console = Console(stderr=True)
+        progress = Progress(
+            TextColumn("[bold]{task.description}"),
+            BarColumn(),
+            TextColumn("t = {task.completed:.4g} / {task.total:.4g} s"),
+            TextColumn("{task.fields[info]}"),
+            TimeRemainingColumn(),
+            console=console,
+            disable=self.quiet,
+            transient=False,
+        )
+        status, reason = EXIT_DONE, "end time reached"
+        with _Interrupt() as interrupt, progress:
+            task = progress.add_task(self.case.name, total=end, completed=st.time, info="")
+            last_update = [0.0]
+
+            def observer(info: StepInfo) -> bool:
+                self._output(info.time)
+                now = time.perf_counter()
+                if now - last_update[0] > 0.25:
+                    last_update[0] = now
+                    rate = (info.step - start_step) * info.particles / max(now - wall0, 1e-9)
+                    progress.update(
+                        task,
+                        completed=info.time,
+                        info=(
+                            f"step {info.step}  dt {info.dt:.2e}  n {info.particles}  "
+                            f"{rate / 1e6:.2f} M p-steps/s"
+                        ),
+                    )
+                return interrupt.signal is None
+
+            try:
+                sim.run(end, observer)
+            except Diverged as exc:
+                status, reason = EXIT_DIVERGED, str(exc)
+            progress.update(task, completed=st.time)
+            if interrupt.signal is not None and status == EXIT_DONE and st.time < end:
+                status = EXIT_INTERRUPTED
+                reason = f"interrupted by signal {interrupt.signal}"
+        wall = time.perf_counter() - wall0
+        if status == EXIT_DONE and not self.frames_has(st.time):
+            self.frames.write(st)
+        if status != EXIT_DIVERGED:
+            self._checkpoint()
+        self.probes.close()
+        label = {EXIT_DONE: "done", EXIT_DIVERGED: "diverged", EXIT_INTERRUPTED: "interrupted"}
+        previous = self.record.data.get("wall_seconds", 0.0)
+        self.record.write(
+            status=label[status],
+            exit_reason=reason,
+            end=_now(),
+            steps=st.step,
+            time=st.time,
+            wall_seconds=previous + wall,
+            counters=dict(st.counters),
+            particles=st.particle_count(),
+        )
+        log.info(
+            "%s: %s (t = %.6g s, step %d, %.1f s wall)",
+            label[status],
+            reason,
+            st.time,
+            st.step,
+            wall,
+        )
+        if not self.quiet:
+            console.print(
+                f"{label[status]}: {reason}; t = {st.time:.6g} s, {st.step} steps, "
+                f"{wall:.1f} s; output in {self.files.root}"
+            )
+        if status == EXIT_DIVERGED:
+            console.print(f"error: the run diverged: {reason}")
+        return status
+
+    def frames_has(self, t: float) -> bool:
+        times = [ft for ft, _ in list_frames(self.files.root)]
+        return bool(times) and abs(times[-1] - t) <= 1e-12 * max(1.0, abs(t))
+
+
+def start_run(
+    case: Case, run_dir: Path | None = None, quiet: bool = False, end: float | None = None
+) -> int:
+    """Fill particles for ``case`` and run it from t = 0 into ``run_dir``."""
+    root = Path(run_dir if run_dir is not None else case.output.directory)
+    root.mkdir(parents=True, exist_ok=True)
+    files = RunFiles(root, case.name)
+    handler = _setup_logging(files.log)
+    try:
+        config = build_config(case)
+        state = build_state(case, config)
+        sim = Simulation(config, state)
+        files.case_yaml.write_text(_derived_header(case, sim) + dump_case(case))
+        record = RunRecord(
+            files,
+            {
+                "version": __version__,
+                "case": case.name,
+                "case_hash": case_hash(case),
+                "start": _now(),
+                "status": "running",
+                "threads": numba.get_num_threads(),
+                "particles_per_body": _body_counts(case, sim),
+                "particles": state.particle_count(),
+            },
+        )
+        record.write()
+        log.info(
+            "start %s: %d fluid and %d wall particles, h = %.4g m",
+            case.name,
+            len(state.fluid),
+            len(state.wall),
+            config.h,
+        )
+        run = Run(
+            case,
+            sim,
+            files,
+            record,
+            FrameWriter(root, case.name, list(case.output.fields)),
+            ProbeWriter(root, case.probes, probe_context(case, config)),
+            CheckpointManager(files.checkpoints, case.name, case.checkpoint.keep),
+            quiet,
+        )
+        return run.execute(end if end is not None else case.time.end)
+    finally:
+        log.removeHandler(handler)
+        handler.close()
+
+
+class RestartError(Exception):
+    """A restart that cannot proceed (no checkpoint, changed case): exit status 2."""
+
+
+def restart_run(
+    run_dir: Path,
+    checkpoint: Path | None = None,
+    end: float | None = None,
+    force: bool = False,
+    quiet: bool = False,
+) -> int:
+    """Continue ``run_dir`` from its newest (or the given) checkpoint."""
+    root = Path(run_dir)
+    files = RunFiles(root, "")
+    if not files.case_yaml.exists():
+        raise RestartError(f"{root}: not a run directory (no case.yaml)")
+    case = load_case(files.case_yaml, check_resources=False)
+    files.name = case.name
+    manager = CheckpointManager(files.checkpoints, case.name, case.checkpoint.keep)
+    path = Path(checkpoint) if checkpoint is not None else manager.latest()
+    if path is None or not path.exists():
+        raise RestartError(f"{root}: no checkpoint to restart from in {files.checkpoints}")
+    state, meta = read_checkpoint(path)
+    if meta.get("case_hash") != case_hash(case) and not force:
+        raise RestartError(
+            f"{files.case_yaml}: the case changed since checkpoint {path.name} was written; "
+            "pass --force to restart anyway"
+        )
+    handler = _setup_logging(files.log)
+    try:
+        config = build_config(case)
+        sim = Simulation(config, state)
+        record_data = json.loads(files.run_json.read_text()) if files.run_json.exists() else {}
+        record = RunRecord(files, record_data)
+        record.write(status="running", restarted_from=path.name, restart=_now())
+        log.info(
+            "restart %s from %s at t = %.6g s, step %d",
+            case.name,
+            path.name,
+            state.time,
+            state.step,
+        )
+        ctx = probe_context(case, config)
+        run = Run(
+            case,
+            sim,
+            files,
+            record,
+            FrameWriter.resume(root, case.name, list(case.output.fields), state.time),
+            ProbeWriter.resume(root, case.probes, ctx, state.time),
+            manager,
+            quiet,
+        )
+        return run.execute(end if end is not None else case.time.end)
+    finally:
+        log.removeHandler(handler)
+        handler.close()

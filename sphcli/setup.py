@@ -1,0 +1,338 @@
+"""Case -> solver configuration, initial particle state and probe context.
+
+Lattice: every body is filled on the global lattice x = (k + 1/2) dx (origin at 0), so
+the faces of boxes placed on multiples of dx fall half-way between particles, wall
+layers sit at -dx/2, -3dx/2, ... behind a surface and the first fluid row at +dx/2.
+
+Hydrostatic start (``initial.hydrostatic``): P = rho0 |g| (z_top - z) with z_top half
+a spacing above the body's highest particle, and rho from the Tait equation,
+rho = rho0 (1 + P / P0)^(1/gamma). Dynamic wall particles below such a column get the
+pressure extrapolated hydrostatically from their nearest fluid particle, so the column
+does not first sink into a wall at zero pressure.
+"""
+
+import math
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from sphcli.case.expressions import evaluate_value
+from sphcli.case.loader import CaseError
+from sphcli.case.models import Case
+from sphcli.geometry.lattice import fill_points, remove_close, wall_band
+from sphcli.geometry.shapes import GeometryError, build_shape
+from sphcli.io.probes import ProbeContext
+from sphcli.physics import kernels
+from sphcli.physics.boundary import BOUNDARY_METHODS
+from sphcli.physics.fluid import viscous_xi
+from sphcli.solver.config import MaterialTable, SolverConfig, WallMotion
+from sphcli.solver.simulation import WALL_FIELDS, Simulation
+from sphcli.solver.state import ParticleSet, SimulationState
+
+
+def _pad3(vector) -> np.ndarray:
+    out = np.zeros(3)
+    out[: len(vector)] = vector
+    return out
+
+
+def _case_error(case: Case, path: str, message: str) -> CaseError:
+    return CaseError(message, file=case.source_path, path=path)
+
+
+def material_table(case: Case) -> MaterialTable:
+    """The fluid materials of the case as tables indexed by material id."""
+    names, rho0, c, gamma, mu, pb = [], [], [], [], [], []
+    for name, mat in case.materials.items():
+        if mat.type != "fluid":
+            raise _case_error(
+                case, f"materials.{name}.type", f"material type {mat.type!r} is not implemented yet"
+            )
+        names.append(name)
+        rho0.append(mat.density)
+        c.append(mat.resolved_sound_speed())
+        gamma.append(mat.eos.gamma)
+        mu.append(mat.viscosity)
+        pb.append(mat.eos.background_pressure)
+    return MaterialTable(
+        names, np.array(rho0), np.array(c), np.array(gamma), np.array(mu), np.array(pb)
+    )
+
+
+def wall_layers(case: Case) -> int:
+    """Layers of wall particles: enough to fill the kernel support behind a wall."""
+    support = kernels.support_radius(kernels.kernel_id(case.particles.kernel), case.particles.h)
+    return int(math.ceil(support / case.particles.spacing - 1e-9))
+
+
+def _motion(case: Case, index: int, body) -> WallMotion:
+    m = body.motion
+    path = f"bodies[{index}].motion"
+
+    def number(value, key):
+        if isinstance(value, str):
+            raise _case_error(
+                case,
+                f"{path}.{key}",
+                "expressions in motions are not implemented yet; give a number",
+            )
+        return float(value)
+
+    start = m.start or 0.0
+    stop = m.stop if m.stop is not None else float("inf")
+    if m.type == "linear":
+        vec = _pad3([number(u, "velocity") for u in m.velocity])
+        return WallMotion(index, "linear", vector=vec, start=start, stop=stop)
+    if m.type == "oscillation":
+        e = np.asarray(m.direction, dtype=float)
+        e = _pad3(e / np.linalg.norm(e))
+        return WallMotion(
+            index,
+            "oscillation",
+            vector=e,
+            amplitude=number(m.amplitude, "amplitude"),
+            frequency=m.frequency,
+            start=start,
+            stop=stop,
+        )
+    if m.type == "rotation":
+        omega = (
+            number(m.angular_velocity, "angular_velocity")
+            if m.angular_velocity is not None
+            else number(m.rpm, "rpm") * 2.0 * math.pi / 60.0
+        )
+        axis = _pad3(m.axis) if m.axis is not None else np.array([0.0, 0.0, 1.0])
+        return WallMotion(
+            index,
+            "rotation",
+            center=_pad3(m.center),
+            axis=axis,
+            omega=omega,
+            start=start,
+            stop=stop,
+        )
+    raise _case_error(case, f"{path}.type", f"motion type {m.type!r} is not implemented yet")
+
+
+def build_config(case: Case) -> SolverConfig:
+    """The solver's numbers and tables for ``case``."""
+    dim = case.dimensions
+    kind = kernels.kernel_id(case.particles.kernel)
+    h = case.particles.h
+    mats = material_table(case)
+    num = case.numerics
+    motions = [
+        _motion(case, i, body)
+        for i, body in enumerate(case.bodies)
+        if body.motion is not None and body.role == "wall"
+    ]
+    return SolverConfig(
+        dim=dim,
+        spacing=case.particles.spacing,
+        h=h,
+        kernel=kind,
+        support=kernels.support_radius(kind, h),
+        norm=kernels.normalisation(kind, dim, h),
+        gravity=_pad3(case.gravity),
+        domain_lo=np.asarray(case.domain.min, dtype=float),
+        domain_hi=np.asarray(case.domain.max, dtype=float),
+        periodic=np.asarray(case.domain.periodic, dtype=bool),
+        materials=mats,
+        alpha=num.artificial_viscosity,
+        delta=num.density_diffusion,
+        eta2=num.viscosity_eta * h * h,
+        xi=viscous_xi(dim),
+        integrator=num.integrator,
+        reorder_interval=num.reorder_interval,
+        wall_force_d=num.wall_force_strength * float(np.max(mats.sound_speed)) ** 2,
+        cfl=case.time.cfl,
+        dt_max=case.time.dt_max,
+        dt_min=case.time.dt_min,
+        end=case.time.end,
+        gravity_ramp=num.gravity_ramp,
+        motions=motions,
+        body_names=[b.name for b in case.bodies],
+    )
+
+
+def _shape(case: Case, index: int, body):
+    try:
+        return build_shape(body.shape, case.dimensions, case.base_dir)
+    except GeometryError as exc:
+        raise _case_error(case, f"bodies[{index}].shape", str(exc)) from exc
+
+
+def _unsupported(case: Case) -> None:
+    for i, body in enumerate(case.bodies):
+        if body.role in ("solid", "rigid"):
+            raise _case_error(
+                case,
+                f"bodies[{i}].role",
+                f"role {body.role!r} is not implemented yet; use fluid or wall",
+            )
+    if case.inlets:
+        raise _case_error(case, "inlets", "inlets are not implemented yet")
+
+
+def build_walls(case: Case, config: SolverConfig) -> ParticleSet:
+    """Wall particles of every wall body, with normals, depths, slip and method."""
+    dim = case.dimensions
+    dx = case.particles.spacing
+    origin = np.zeros(dim)
+    layers = wall_layers(case)
+    chunks = []
+    for i, body in enumerate(case.bodies):
+        if body.role != "wall":
+            continue
+        shape = _shape(case, i, body)
+        try:
+            pts, normals = wall_band(shape, dx, origin, layers, body.fluid_side, body.open_faces)
+        except GeometryError as exc:
+            raise _case_error(case, f"bodies[{i}]", str(exc)) from exc
+        sd = shape.signed_distance(pts) if len(pts) else np.zeros(0)
+        depth = sd if body.fluid_side == "inside" else -sd
+        mat_name = body.material if body.material in case.materials else config.materials.names[0]
+        mat = config.materials.index(mat_name)
+        chunks.append(
+            {
+                "x": pts,
+                "normal": normals,
+                "depth": depth,
+                "body": np.full(len(pts), i),
+                "material": np.full(len(pts), mat),
+                "slip": np.full(len(pts), 1 if body.slip == "free_slip" else 0),
+                "method": np.full(len(pts), BOUNDARY_METHODS[case.boundary_method(body)]),
+            }
+        )
+    n = sum(len(c["x"]) for c in chunks)
+    wall = ParticleSet.empty("wall", dim, n)
+    for spec in WALL_FIELDS:
+        wall.add_field(spec)
+    offset = 0
+    for c in chunks:
+        sl = slice(offset, offset + len(c["x"]))
+        for key, values in c.items():
+            wall[key][sl] = values
+        offset += len(c["x"])
+    rho0 = config.materials.rho0[wall["material"]]
+    wall["rho"][:] = rho0
+    wall["mass"][:] = rho0 * dx**dim
+    wall["x0"][:] = wall["x"]
+    return wall
+
+
+def build_fluid(case: Case, config: SolverConfig, wall: ParticleSet) -> ParticleSet:
+    """Fluid particles of every fluid body on the lattice, later bodies winning overlaps."""
+    dim = case.dimensions
+    dx = case.particles.spacing
+    origin = np.zeros(dim)
+    bodies: list[tuple[int, np.ndarray]] = []
+    for i, body in enumerate(case.bodies):
+        if body.role != "fluid":
+            continue
+        shape = _shape(case, i, body)
+        pts = fill_points(shape, dx, origin)
+        if len(wall):
+            pts = pts[remove_close(pts, wall["x"], 0.5 * dx)]
+        bodies = [(j, p[~shape.contains(p)]) for j, p in bodies]
+        bodies.append((i, pts))
+    n = sum(len(p) for _, p in bodies)
+    fluid = ParticleSet.empty("fluid", dim, n)
+    offset = 0
+    mats = config.materials
+    for i, pts in bodies:
+        body = case.bodies[i]
+        sl = slice(offset, offset + len(pts))
+        offset += len(pts)
+        mat = mats.index(body.material)
+        fluid["x"][sl] = pts
+        fluid["body"][sl] = i
+        fluid["material"][sl] = mat
+        fluid["mass"][sl] = mats.rho0[mat] * dx**dim
+        fluid["rho"][sl] = mats.rho0[mat]
+        _initial_velocity(case, i, body, fluid["v"][sl], pts)
+        if body.initial.hydrostatic:
+            fluid["rho"][sl] = _hydrostatic_density(config, mat, pts, dx)
+    return fluid
+
+
+def _initial_velocity(case: Case, index: int, body, out: np.ndarray, pts: np.ndarray) -> None:
+    if body.initial.velocity is None or len(pts) == 0:
+        return
+    coords = {name: pts[:, d] for d, name in enumerate("xyz"[: case.dimensions])}
+    for d, value in enumerate(body.initial.velocity):
+        out[:, d] = evaluate_value(value, t=0.0, **coords) * np.ones(len(pts))
+
+
+def _up(config: SolverConfig) -> tuple[int, float]:
+    """Axis along -gravity and |g|."""
+    g = config.gravity[: config.dim]
+    axis = int(np.argmax(np.abs(g)))
+    return axis, float(abs(g[axis]))
+
+
+def _tait_density(config: SolverConfig, mat: int, pressure: np.ndarray) -> np.ndarray:
+    m = config.materials
+    return m.rho0[mat] * (1.0 + pressure / m.b_coef[mat]) ** (1.0 / m.gamma[mat])
+
+
+def _hydrostatic_density(config: SolverConfig, mat: int, pts: np.ndarray, dx: float) -> np.ndarray:
+    axis, g = _up(config)
+    if g == 0.0 or len(pts) == 0:
+        return np.full(len(pts), config.materials.rho0[mat])
+    z_top = pts[:, axis].max() + 0.5 * dx
+    pressure = config.materials.rho0[mat] * g * (z_top - pts[:, axis])
+    return _tait_density(config, mat, pressure)
+
+
+def _hydrostatic_walls(config: SolverConfig, fluid: ParticleSet, wall: ParticleSet) -> None:
+    """Dynamic wall particles take the hydrostatic pressure of the fluid next to them."""
+    axis, g = _up(config)
+    if g == 0.0 or not len(fluid) or not len(wall):
+        return
+    tree = cKDTree(fluid["x"])
+    dist, nearest = tree.query(wall["x"], distance_upper_bound=config.support)
+    near = np.isfinite(dist)
+    if not near.any():
+        return
+    j = nearest[near]
+    mats = config.materials
+    mat_f = fluid["material"][j]
+    p_f = mats.b_coef[mat_f] * ((fluid["rho"][j] / mats.rho0[mat_f]) ** mats.gamma[mat_f] - 1.0)
+    p_w = p_f + mats.rho0[mat_f] * g * (fluid["x"][j, axis] - wall["x"][near, axis])
+    mat_w = wall["material"][near]
+    wall["rho"][near] = mats.rho0[mat_w] * np.maximum(1.0 + p_w / mats.b_coef[mat_w], 1e-6) ** (
+        1.0 / mats.gamma[mat_w]
+    )
+
+
+def build_state(case: Case, config: SolverConfig) -> SimulationState:
+    """The initial state: fluid and wall particle sets at t = 0."""
+    _unsupported(case)
+    wall = build_walls(case, config)
+    fluid = build_fluid(case, config, wall)
+    if any(b.initial.hydrostatic for b in case.bodies if b.role == "fluid"):
+        _hydrostatic_walls(config, fluid, wall)
+    fluid["id"][:] = np.arange(len(fluid))
+    wall["id"][:] = len(fluid) + np.arange(len(wall))
+    return SimulationState(case.dimensions, {"fluid": fluid, "wall": wall})
+
+
+def probe_context(case: Case, config: SolverConfig) -> ProbeContext:
+    """What probes need to know of the case."""
+    return ProbeContext(
+        dim=case.dimensions,
+        h=config.h,
+        kernel=config.kernel,
+        spacing=config.spacing,
+        gravity=config.gravity[: case.dimensions].copy(),
+        material_ids={name: i for i, name in enumerate(config.materials.names)},
+        body_ids={b.name: i for i, b in enumerate(case.bodies)},
+    )
+
+
+def build_simulation(case: Case) -> Simulation:
+    """A ready-to-run ``Simulation`` for a validated case."""
+    config = build_config(case)
+    state = build_state(case, config)
+    return Simulation(config, state)

@@ -1,0 +1,109 @@
+"""The solver's resolved configuration: numbers and tables only, no case models.
+
+``setup.build_simulation`` turns a validated case into a ``SolverConfig`` plus the
+initial ``SimulationState``; the time loop reads nothing else.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass
+class MaterialTable:
+    """Per-material constants, indexed by the particle's ``material`` id.
+
+    ``visc_pair[a, b]`` is the harmonic-mean pair viscosity 4 mu_a mu_b / (mu_a + mu_b)
+    [Pa s] of Cleary's viscous term, computed once here.
+    """
+
+    names: list[str]
+    rho0: np.ndarray  # rest density [kg/m^3]
+    sound_speed: np.ndarray  # c_s [m/s]
+    gamma: np.ndarray  # Tait exponent [-]
+    viscosity: np.ndarray  # dynamic viscosity mu [Pa s]
+    p_background: np.ndarray  # background pressure [Pa]
+
+    @property
+    def b_coef(self) -> np.ndarray:
+        """Tait P0 = rho0 c_s^2 / gamma [Pa]."""
+        return self.rho0 * self.sound_speed**2 / self.gamma
+
+    @property
+    def visc_pair(self) -> np.ndarray:
+        mu_a = self.viscosity[:, None]
+        mu_b = self.viscosity[None, :]
+        total = mu_a + mu_b
+        with np.errstate(invalid="ignore", divide="ignore"):
+            pair = np.where(total > 0.0, 4.0 * mu_a * mu_b / np.where(total > 0, total, 1.0), 0.0)
+        return np.ascontiguousarray(pair)
+
+    def index(self, name: str) -> int:
+        return self.names.index(name)
+
+
+@dataclass
+class WallMotion:
+    """Prescribed motion of one wall body: ``kind`` linear | rotation | oscillation.
+
+    linear: x = x0 + u (t - t0); rotation: about ``center`` at ``omega`` [rad/s]
+    (2D: scalar about z; 3D: about ``axis``); oscillation: x = x0 + A sin(2 pi f t) e.
+    Active between ``start`` and ``stop`` (held before and after).
+    """
+
+    body: int
+    kind: str
+    vector: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    center: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    axis: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 1.0]))
+    omega: float = 0.0
+    amplitude: float = 0.0
+    frequency: float = 0.0
+    start: float = 0.0
+    stop: float = float("inf")
+
+
+@dataclass
+class SolverConfig:
+    """Everything the time loop needs besides the state."""
+
+    dim: int
+    spacing: float
+    h: float
+    kernel: int
+    support: float
+    norm: float
+    gravity: np.ndarray  # (3,) padded
+    domain_lo: np.ndarray
+    domain_hi: np.ndarray
+    periodic: np.ndarray  # bool per axis
+    materials: MaterialTable
+    alpha: float
+    delta: float
+    eta2: float
+    xi: float
+    integrator: str
+    reorder_interval: int
+    wall_force_d: float
+    cfl: float
+    dt_max: float | None
+    dt_min: float | None
+    end: float
+    gravity_ramp: float = 0.0
+    motions: list[WallMotion] = field(default_factory=list)
+    body_names: list[str] = field(default_factory=list)
+
+    def gravity_at(self, t: float) -> np.ndarray:
+        """Gravity at time t, ramped in smoothly over ``gravity_ramp`` seconds:
+        g(t) = g [sin(pi (t / T - 1/2)) + 1] / 2 for t < T (Adami et al. 2012)."""
+        if self.gravity_ramp <= 0.0 or t >= self.gravity_ramp:
+            return self.gravity
+        return self.gravity * 0.5 * (np.sin(np.pi * (t / self.gravity_ramp - 0.5)) + 1.0)
+
+    @property
+    def nu_max(self) -> float:
+        return float(np.max(self.materials.viscosity / self.materials.rho0))
+
+    @property
+    def c_max(self) -> float:
+        return float(np.max(self.materials.sound_speed))

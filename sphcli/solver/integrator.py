@@ -1,0 +1,100 @@
+"""Time integration kernels and the adaptive time step.
+
+Two schemes, each with one rate evaluation per step (``numerics.integrator``):
+
+``symplectic`` (kick-drift-kick leapfrog, velocity Verlet; e.g. Monaghan 2005 sec. 6):
+    v^(n+1/2)   = v^n + dt/2 a^n          rho^(n+1/2) = rho^n + dt/2 (drho/dt)^n
+    x^(n+1)     = x^n + dt v^(n+1/2)      rho*        = rho^n + dt (drho/dt)^n  (for the EOS)
+    a^(n+1), (drho/dt)^(n+1) from (x^(n+1), v^(n+1/2), rho*)
+    v^(n+1)     = v^(n+1/2) + dt/2 a^(n+1)
+    rho^(n+1)   = rho^(n+1/2) + dt/2 (drho/dt)^(n+1)
+
+``predictor_corrector`` (Monaghan 1989, midpoint form; rates of the last midpoint
+reused as the predictor's):
+    y* = y^n + dt/2 f^n,  f* = f(y*),  y^(n+1/2) = y^n + dt/2 f*,  y^(n+1) = 2 y^(n+1/2) - y^n
+
+Time step (Monaghan 1992; Morris et al. 1997 for the viscous limit):
+    dt = cfl * min( h / (c_max + |v|_max),  0.5 h^2 / nu_max,  sqrt(h / |a|_max) )
+capped by ``dt_max``. The factor 0.5 makes cfl = 0.25 give Morris' 0.125 h^2 / nu.
+"""
+
+import numpy as np
+from numba import njit, prange
+
+
+@njit(parallel=True, cache=True)
+def kick_velocity(v, acc, half_dt):
+    """v += half_dt a (in place)."""
+    n, dim = v.shape
+    for i in prange(n):
+        for d in range(dim):
+            v[i, d] += half_dt * acc[i, d]
+
+
+@njit(parallel=True, cache=True)
+def kick_density(rho, drho, half_dt):
+    """rho += half_dt drho (in place)."""
+    for i in prange(rho.shape[0]):
+        rho[i] += half_dt * drho[i]
+
+
+@njit(parallel=True, cache=True)
+def drift(x, v, dt):
+    """x += dt v (in place)."""
+    n, dim = x.shape
+    for i in prange(n):
+        for d in range(dim):
+            x[i, d] += dt * v[i, d]
+
+
+@njit(parallel=True, cache=True)
+def half_and_predict(rho, drho, dt, rho_half):
+    """rho_half = rho + dt/2 drho and, in place, rho = rho + dt drho (the EOS input)."""
+    for i in prange(rho.shape[0]):
+        r = rho[i]
+        rho_half[i] = r + 0.5 * dt * drho[i]
+        rho[i] = r + dt * drho[i]
+
+
+@njit(parallel=True, cache=True)
+def extrapolate(y, y0):
+    """y = 2 y - y0, the last stage of the midpoint predictor-corrector (in place)."""
+    flat = y.reshape(-1)
+    flat0 = y0.reshape(-1)
+    for i in prange(flat.shape[0]):
+        flat[i] = 2.0 * flat[i] - flat0[i]
+
+
+@njit(cache=True)
+def max_norms(v, acc):
+    """(max |v|, max |a|) over particles; also False when any value is not finite."""
+    n, dim = v.shape
+    vmax = 0.0
+    amax = 0.0
+    finite = True
+    for i in range(n):
+        sv = 0.0
+        sa = 0.0
+        for d in range(dim):
+            sv += v[i, d] * v[i, d]
+            sa += acc[i, d] * acc[i, d]
+        if not (np.isfinite(sv) and np.isfinite(sa)):
+            finite = False
+        if sv > vmax:
+            vmax = sv
+        if sa > amax:
+            amax = sa
+    return np.sqrt(vmax), np.sqrt(amax), finite
+
+
+def stable_dt(h, c_max, nu_max, vmax, amax, cfl, dt_max):
+    """The adaptive time step of the module docstring [s]."""
+    limit = h / (c_max + vmax)
+    if nu_max > 0.0:
+        limit = min(limit, 0.5 * h * h / nu_max)
+    if amax > 0.0:
+        limit = min(limit, np.sqrt(h / amax))
+    dt = cfl * limit
+    if dt_max is not None:
+        dt = min(dt, dt_max)
+    return dt

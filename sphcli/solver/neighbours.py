@@ -1,0 +1,139 @@
+"""Cell lists for the neighbour search.
+
+The domain is covered by a grid of cubic cells whose edge is at least the kernel
+support radius, so every neighbour of a particle lies in its own cell or one of the
+3^d cells around it. The list is rebuilt every step by a counting sort (O(n)):
+
+    cell_start[c] .. cell_start[c + 1]   slots of cell c in cell_order
+    cell_order[slot]                     particle index
+
+On a periodic axis the cell count divides the period exactly and the pair loops
+wrap the cell index, adding the period to the separation of wrapped pairs. Particles
+are re-sorted by cell from time to time (``cell_sort_permutation``) so that the
+neighbours of a particle are near it in memory.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit, prange
+
+
+@dataclass
+class CellGrid:
+    """Geometry of the cell grid; padded to three axes (a 2D grid has one z cell)."""
+
+    lo: np.ndarray  # (3,) lower corner [m]
+    cell_size: np.ndarray  # (3,) cell edge per axis [m]
+    ncell: np.ndarray  # (3,) int64 cell counts
+    period: np.ndarray  # (3,) period length per axis, 0 where not periodic [m]
+
+    @classmethod
+    def build(cls, lo, hi, support: float, periodic) -> "CellGrid":
+        """A grid over [lo, hi] with cells no smaller than ``support``.
+
+        On a periodic axis [lo, hi] is one period; elsewhere the grid is padded by
+        one cell so particles just outside the bounds still bin correctly.
+        """
+        dim = len(lo)
+        lo3 = np.zeros(3)
+        size3 = np.ones(3)
+        n3 = np.ones(3, dtype=np.int64)
+        per3 = np.zeros(3)
+        for d in range(dim):
+            length = float(hi[d] - lo[d])
+            if periodic[d]:
+                n = max(int(np.floor(length / support)), 1)
+                lo3[d] = lo[d]
+                size3[d] = length / n
+                n3[d] = n
+                per3[d] = length
+            else:
+                n = int(np.ceil(length / support)) + 2
+                lo3[d] = lo[d] - support
+                size3[d] = support
+                n3[d] = n
+        return cls(lo3, size3, n3, per3)
+
+    @property
+    def total(self) -> int:
+        return int(np.prod(self.ncell))
+
+
+@njit(cache=True)
+def _cell_index(x, lo, cell_size, ncell, out):
+    n, dim = x.shape
+    for i in range(n):
+        c = 0
+        stride = 1
+        for d in range(dim):
+            k = int(np.floor((x[i, d] - lo[d]) / cell_size[d]))
+            if k < 0:
+                k = 0
+            elif k >= ncell[d]:
+                k = ncell[d] - 1
+            c += k * stride
+            stride *= ncell[d]
+        out[i] = c
+
+
+@njit(cache=True)
+def _counting_sort(cell_of, ncells, cell_start, cell_order):
+    cell_start[:] = 0
+    for i in range(cell_of.shape[0]):
+        cell_start[cell_of[i] + 1] += 1
+    for c in range(ncells):
+        cell_start[c + 1] += cell_start[c]
+    fill = cell_start[:-1].copy()
+    for i in range(cell_of.shape[0]):
+        c = cell_of[i]
+        cell_order[fill[c]] = i
+        fill[c] += 1
+
+
+class CellList:
+    """The cell list of one particle set on a shared ``CellGrid``; arrays are reused."""
+
+    def __init__(self, grid: CellGrid):
+        self.grid = grid
+        self.cell_start = np.zeros(grid.total + 1, dtype=np.int64)
+        self.cell_of = np.zeros(0, dtype=np.int64)
+        self.cell_order = np.zeros(0, dtype=np.int64)
+
+    def update(self, x: np.ndarray) -> None:
+        """Bin the positions ``x`` (n, dim)."""
+        n = x.shape[0]
+        if self.cell_of.shape[0] != n:
+            self.cell_of = np.zeros(n, dtype=np.int64)
+            self.cell_order = np.zeros(n, dtype=np.int64)
+        g = self.grid
+        _cell_index(x, g.lo, g.cell_size, g.ncell, self.cell_of)
+        _counting_sort(self.cell_of, g.total, self.cell_start, self.cell_order)
+
+    def sort_permutation(self) -> np.ndarray:
+        """Particle order that makes cells contiguous in memory (after ``update``)."""
+        return self.cell_order.copy()
+
+
+@njit(parallel=True, cache=True)
+def wrap_periodic(x, lo, period):
+    """Map positions on periodic axes back into [lo, lo + period)."""
+    n, dim = x.shape
+    for i in prange(n):
+        for d in range(dim):
+            if period[d] > 0.0:
+                s = x[i, d] - lo[d]
+                if s < 0.0 or s >= period[d]:
+                    x[i, d] = lo[d] + s - np.floor(s / period[d]) * period[d]
+
+
+@njit(cache=True)
+def outside_box(x, lo, hi, period):
+    """Mask of particles outside [lo, hi] on non-periodic axes."""
+    n, dim = x.shape
+    out = np.zeros(n, dtype=np.bool_)
+    for i in range(n):
+        for d in range(dim):
+            if period[d] == 0.0 and (x[i, d] < lo[d] or x[i, d] > hi[d]):
+                out[i] = True
+    return out

@@ -1,0 +1,359 @@
+"""The time loop: one ``Simulation`` owns a state, a configuration and the cell lists.
+
+One step (DESIGN.md):
+
+    integrator first half (kick, drift)      see integrator.py
+    walls to their prescribed positions      motion.py
+    domain exits removed and counted
+    neighbours: cell lists of fluid and walls
+    rates: EOS, wall pass, fluid-fluid pass, fluid-wall pass
+    integrator second half (kick)
+    dt from the CFL, viscous and force limits
+
+The loop knows nothing of output: ``run`` calls an observer after every step, and the
+runner (runner.py) writes frames, probes and checkpoints from there.
+"""
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from sphcli.physics.boundary import DYNAMIC_PARTICLES, fluid_wall_rates, wall_gather_fluid
+from sphcli.physics.fluid import fluid_fluid_rates, tait_pressure
+from sphcli.solver import integrator as integ
+from sphcli.solver.config import SolverConfig
+from sphcli.solver.motion import apply_wall_motion
+from sphcli.solver.neighbours import CellGrid, CellList, outside_box, wrap_periodic
+from sphcli.solver.state import FieldSpec, SimulationState
+
+#: fields the loop keeps on the fluid set besides the base fields
+FLUID_FIELDS = (
+    FieldSpec("acc", vector=True),
+    FieldSpec("drho"),
+    FieldSpec("p_over_rho2"),
+)
+#: fields of the wall set (x0: reference position for prescribed motion)
+WALL_FIELDS = (
+    FieldSpec("x0", vector=True),
+    FieldSpec("normal", vector=True),
+    FieldSpec("depth"),
+    FieldSpec("v_shepard", vector=True),
+    FieldSpec("drho"),
+    FieldSpec("p_over_rho2"),
+    FieldSpec("slip", dtype=np.int64),
+    FieldSpec("method", dtype=np.int64),
+)
+
+
+class Diverged(RuntimeError):
+    """The run met a non-finite value or a time step below ``dt_min``."""
+
+
+@dataclass
+class StepInfo:
+    """What the observer sees after each step."""
+
+    time: float
+    step: int
+    dt: float
+    particles: int
+
+
+class Simulation:
+    """A weakly compressible SPH run on a ``SolverConfig`` and a ``SimulationState``.
+
+    Build one from a case with ``sphcli.setup.build_simulation`` (or
+    ``Simulation.from_case``); call ``run(end)`` or ``step()``.
+    """
+
+    def __init__(self, config: SolverConfig, state: SimulationState):
+        self.config = config
+        self.state = state
+        for spec in FLUID_FIELDS:
+            state.fluid.add_field(spec)
+        for spec in WALL_FIELDS:
+            state.wall.add_field(spec)
+        state.counters.setdefault("left_domain", 0)
+        self._build_grid()
+        self._walls_moving = bool(config.motions)
+        self._walls_binned = False
+        if state.step == 0 and state.dt == 0.0:
+            self.evaluate_rates(state.time)
+            state.dt = self._next_dt()
+
+    @classmethod
+    def from_case(cls, case) -> "Simulation":
+        from sphcli.setup import build_simulation
+
+        return build_simulation(case)
+
+    # --- neighbours -----------------------------------------------------------
+    def _build_grid(self) -> None:
+        cfg = self.config
+        lo = np.array(cfg.domain_lo, dtype=float)
+        hi = np.array(cfg.domain_hi, dtype=float)
+        wall_x = self.state.wall["x"]
+        if len(wall_x):
+            for d in range(cfg.dim):
+                if not cfg.periodic[d]:
+                    lo[d] = min(lo[d], wall_x[:, d].min())
+                    hi[d] = max(hi[d], wall_x[:, d].max())
+        self.grid = CellGrid.build(lo, hi, cfg.support, cfg.periodic)
+        for d in range(cfg.dim):
+            if cfg.periodic[d] and self.grid.ncell[d] < 3:
+                raise ValueError(
+                    f"periodic axis {d} holds fewer than 3 kernel supports; enlarge the domain"
+                )
+        self.fluid_cells = CellList(self.grid)
+        self.wall_cells = CellList(self.grid)
+        self._walls_binned = False
+
+    # --- rates ----------------------------------------------------------------
+    def evaluate_rates(self, time: float) -> None:
+        """All rates at ``time`` from the current positions, velocities, densities."""
+        cfg = self.config
+        st = self.state
+        fluid = st.fluid
+        wall = st.wall
+        mats = cfg.materials
+        period = self.grid.period
+        if self._walls_moving and len(wall):
+            apply_wall_motion(wall, cfg.motions, time, cfg.dim)
+        self.fluid_cells.update(fluid["x"])
+        if len(wall) and (self._walls_moving or not self._walls_binned):
+            self.wall_cells.update(wall["x"])
+            self._walls_binned = True
+        tait_pressure(
+            fluid["rho"],
+            fluid["material"],
+            mats.rho0,
+            mats.b_coef,
+            mats.gamma,
+            mats.p_background,
+            fluid["p"],
+            fluid["p_over_rho2"],
+        )
+        gravity = cfg.gravity_at(time)
+        fluid_fluid_rates(
+            fluid["x"],
+            fluid["v"],
+            fluid["rho"],
+            fluid["p"],
+            fluid["p_over_rho2"],
+            fluid["mass"],
+            fluid["material"],
+            self.fluid_cells.cell_of,
+            self.fluid_cells.cell_start,
+            self.fluid_cells.cell_order,
+            self.grid.ncell,
+            period,
+            cfg.kernel,
+            cfg.h,
+            cfg.norm,
+            cfg.support,
+            mats.rho0,
+            mats.sound_speed,
+            mats.visc_pair,
+            cfg.xi,
+            cfg.eta2,
+            cfg.alpha,
+            cfg.delta,
+            gravity,
+            fluid["drho"],
+            fluid["acc"],
+        )
+        if not len(wall):
+            return
+        dynamic = bool(np.any(wall["method"] == DYNAMIC_PARTICLES))
+        if dynamic:
+            tait_pressure(
+                wall["rho"],
+                wall["material"],
+                mats.rho0,
+                mats.b_coef,
+                mats.gamma,
+                mats.p_background,
+                wall["p"],
+                wall["p_over_rho2"],
+            )
+        wall_gather_fluid(
+            wall["x"],
+            wall["v"],
+            wall["drho"],
+            fluid["x"],
+            fluid["v"],
+            fluid["rho"],
+            fluid["mass"],
+            self.wall_cells.cell_of,
+            self.fluid_cells.cell_start,
+            self.fluid_cells.cell_order,
+            self.grid.ncell,
+            period,
+            cfg.kernel,
+            cfg.h,
+            cfg.norm,
+            cfg.support,
+            dynamic,
+            wall["v_shepard"],
+        )
+        fluid_wall_rates(
+            fluid["x"],
+            fluid["v"],
+            fluid["rho"],
+            fluid["p_over_rho2"],
+            fluid["material"],
+            wall["x"],
+            wall["v"],
+            wall["v_shepard"],
+            wall["rho"],
+            wall["p_over_rho2"],
+            wall["mass"],
+            wall["slip"],
+            wall["method"],
+            wall["normal"],
+            wall["depth"],
+            self.wall_cells.cell_start,
+            self.wall_cells.cell_order,
+            self.fluid_cells.cell_of,
+            self.grid.ncell,
+            period,
+            cfg.kernel,
+            cfg.h,
+            cfg.norm,
+            cfg.support,
+            0.5 * cfg.spacing,
+            cfg.wall_force_d,
+            mats.sound_speed,
+            mats.viscosity,
+            cfg.xi,
+            cfg.eta2,
+            cfg.alpha,
+            fluid["drho"],
+            fluid["acc"],
+        )
+
+    def _next_dt(self) -> float:
+        cfg = self.config
+        fluid = self.state.fluid
+        if len(fluid) == 0:
+            return cfg.dt_max or cfg.cfl * cfg.h / cfg.c_max
+        vmax, amax, finite = integ.max_norms(fluid["v"], fluid["acc"])
+        if not finite or not np.all(np.isfinite(fluid["rho"])):
+            bad = int(
+                np.argmax(~np.isfinite(fluid["acc"]).all(axis=1) | ~np.isfinite(fluid["rho"]))
+            )
+            where = fluid["x"][bad].tolist()
+            raise Diverged(
+                f"non-finite value at t = {self.state.time:.6g} s, step {self.state.step}, "
+                f"near particle id {int(fluid['id'][bad])} at {where}"
+            )
+        dt = integ.stable_dt(cfg.h, cfg.c_max, cfg.nu_max, vmax, amax, cfg.cfl, cfg.dt_max)
+        if cfg.dt_min is not None and dt < cfg.dt_min:
+            raise Diverged(
+                f"time step {dt:.3e} s fell below dt_min = {cfg.dt_min:.3e} s at "
+                f"t = {self.state.time:.6g} s, step {self.state.step} "
+                f"(max |v| = {vmax:.3g} m/s, max |a| = {amax:.3g} m/s^2)"
+            )
+        return dt
+
+    # --- stepping -------------------------------------------------------------
+    def _remove_exits(self) -> None:
+        cfg = self.config
+        fluid = self.state.fluid
+        lo = np.asarray(cfg.domain_lo, dtype=float)
+        hi = np.asarray(cfg.domain_hi, dtype=float)
+        wrap_periodic(fluid["x"], self.grid.lo, self.grid.period)
+        gone = outside_box(fluid["x"], lo, hi, self.grid.period)
+        count = int(gone.sum())
+        if count:
+            fluid.take(~gone)
+            self.state.counters["left_domain"] += count
+
+    def _reorder(self) -> None:
+        fluid = self.state.fluid
+        self.fluid_cells.update(fluid["x"])
+        fluid.take(self.fluid_cells.sort_permutation())
+
+    def step(self) -> None:
+        """Advance one time step of the configured integrator."""
+        st = self.state
+        cfg = self.config
+        if cfg.reorder_interval and st.step % cfg.reorder_interval == 0:
+            self._reorder()
+        if cfg.integrator == "predictor_corrector":
+            self._step_predictor_corrector()
+        else:
+            self._step_symplectic()
+        st.step += 1
+        st.dt = self._next_dt()
+
+    def _density_sets(self):
+        """The particle sets whose density is integrated: fluid, and dynamic walls."""
+        st = self.state
+        sets = [st.fluid]
+        wall = st.wall
+        if len(wall) and np.any(wall["method"] == DYNAMIC_PARTICLES):
+            sets.append(wall)
+        return sets
+
+    def _step_symplectic(self) -> None:
+        st = self.state
+        dt = st.dt
+        fluid = st.fluid
+        integ.kick_velocity(fluid["v"], fluid["acc"], 0.5 * dt)
+        integ.drift(fluid["x"], fluid["v"], dt)
+        self._remove_exits()
+        halves = []
+        for ps in self._density_sets():
+            half = np.empty_like(ps["rho"])
+            integ.half_and_predict(ps["rho"], ps["drho"], dt, half)
+            halves.append((ps, half))
+        st.time += dt
+        self.evaluate_rates(st.time)
+        for ps, half in halves:
+            ps["rho"][:] = half
+            integ.kick_density(ps["rho"], ps["drho"], 0.5 * dt)
+        integ.kick_velocity(fluid["v"], fluid["acc"], 0.5 * dt)
+
+    def _step_predictor_corrector(self) -> None:
+        st = self.state
+        dt = st.dt
+        fluid = st.fluid
+        sets = self._density_sets()
+        x0 = fluid["x"].copy()
+        v0 = fluid["v"].copy()
+        rho0 = [ps["rho"].copy() for ps in sets]
+        integ.kick_velocity(fluid["v"], fluid["acc"], 0.5 * dt)
+        integ.drift(fluid["x"], v0, 0.5 * dt)
+        for ps in sets:
+            integ.kick_density(ps["rho"], ps["drho"], 0.5 * dt)
+        self.evaluate_rates(st.time + 0.5 * dt)
+        fluid["v"][:] = v0
+        integ.kick_velocity(fluid["v"], fluid["acc"], 0.5 * dt)
+        fluid["x"][:] = x0
+        integ.drift(fluid["x"], fluid["v"], 0.5 * dt)
+        integ.extrapolate(fluid["x"], x0)
+        integ.extrapolate(fluid["v"], v0)
+        for ps, r0 in zip(sets, rho0, strict=True):
+            ps["rho"][:] = r0
+            integ.kick_density(ps["rho"], ps["drho"], 0.5 * dt)
+            integ.extrapolate(ps["rho"], r0)
+        self._remove_exits()
+        st.time += dt
+
+    def run(self, end: float, observer: Callable[[StepInfo], bool] | None = None) -> None:
+        """Step until ``end`` (the last step is shortened to land on it).
+
+        ``observer`` is called after every step; returning False stops the run.
+        """
+        st = self.state
+        eps = 1e-12 * max(1.0, abs(end))
+        while st.time < end - eps:
+            if st.time + st.dt > end:
+                st.dt = end - st.time
+            self.step()
+            if observer is not None:
+                info = StepInfo(st.time, st.step, st.dt, st.particle_count())
+                if observer(info) is False:
+                    break

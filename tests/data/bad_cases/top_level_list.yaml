@@ -1,0 +1,3 @@
+# expect: a case is a mapping
+- name: x
+- dimensions: 2

@@ -1,0 +1,2 @@
+# expect: a case is a mapping
+just a string

@@ -1,0 +1,300 @@
+"""Case models: defaults, derived values, cross-field checks and the JSON schema."""
+
+import json
+from pathlib import Path
+
+import pytest
+import yaml
+
+from sphcli.case import CaseError, case_from_dict, case_json_schema, estimate_particles
+from sphcli.case.models import SCHEMA_PATH, Case, FluidMaterial, Particles, case_json_schema_text
+
+ROOT = Path(__file__).resolve().parents[2]
+GOOD = yaml.safe_load((ROOT / "tests" / "data" / "good_case.yaml").read_text())
+
+
+def minimal(dim=2, **changes):
+    """The smallest valid case of the given dimension."""
+    zero = [0.0] * dim
+    one = [1.0] * dim
+    data = {
+        "name": "mini",
+        "dimensions": dim,
+        "domain": {"min": [-0.5] * dim, "max": [1.5] * dim},
+        "particles": {"spacing": 0.1},
+        "materials": {
+            "water": {
+                "type": "fluid",
+                "density": 1000.0,
+                "viscosity": 1e-3,
+                "reference_velocity": 2.0,
+            }
+        },
+        "bodies": [
+            {
+                "name": "blob",
+                "role": "fluid",
+                "material": "water",
+                "shape": {"type": "box", "min": zero, "max": one},
+            }
+        ],
+        "time": {"end": 0.1},
+        "output": {"interval": 0.01},
+    }
+    data.update(changes)
+    return data
+
+
+def test_defaults_are_filled():
+    case = case_from_dict(minimal(3))
+    assert case.gravity == [0.0, 0.0, 0.0]
+    assert case.domain.periodic == [False, False, False]
+    assert case.output.directory == "runs/mini"
+    assert case.output.fields == ["velocity", "pressure", "density", "material"]
+    assert case.output.format == "vtu"
+    assert case.particles.kernel == "wendland_c2"
+    assert case.particles.smoothing_ratio == 1.3
+    assert case.time.cfl == 0.25
+    assert case.checkpoint.keep == 2 and case.checkpoint.interval is None
+    n = case.numerics
+    assert (n.artificial_viscosity, n.density_diffusion, n.integrator, n.boundary) == (
+        0.01,
+        0.1,
+        "symplectic",
+        "dynamic_particles",
+    )
+    assert (n.reorder_interval, n.wall_force_strength, n.viscosity_eta) == (50, 0.05, 0.01)
+    assert n.gravity_ramp == 0.0
+    assert case.inlets == [] and case.probes == []
+    body = case.bodies[0]
+    assert body.fluid_side == "inside" and body.slip == "no_slip" and body.open_faces == []
+    assert body.initial.velocity is None and body.initial.hydrostatic is False
+    assert case.boundary_method(body) == "dynamic_particles"
+
+
+def test_smoothing_length():
+    p = Particles(spacing=0.01)
+    assert p.h == pytest.approx(0.013)
+    assert p.support_radius == pytest.approx(0.026)
+    assert Particles(spacing=0.01, smoothing_length=0.02).h == 0.02
+    assert Particles(spacing=0.01, kernel="quintic_spline").support_radius == pytest.approx(0.039)
+
+
+def test_sound_speed():
+    water = FluidMaterial(density=1000, viscosity=1e-3, reference_velocity=3.0)
+    assert water.resolved_sound_speed() == 30.0
+    assert FluidMaterial(density=1, viscosity=0, sound_speed=12.0).resolved_sound_speed() == 12.0
+    assert water.eos.gamma == 7.0 and water.eos.background_pressure == 0.0
+
+
+def test_good_case_fields():
+    case = case_from_dict(GOOD, base_dir=ROOT / "tests" / "data")
+    assert case.bodies[0].initial.velocity == ["sin(2*pi*x)*cos(2*pi*y)", 0.0]
+    assert case.bodies[2].motion.type == "oscillation"
+    assert case.bodies[2].motion.amplitude == "0.01*min(t/0.1, 1)"
+    assert case.materials["oil"].viscosity == pytest.approx(0.1)  # 1e-1 is a float
+    assert case.materials["oil"].resolved_sound_speed() == 20.0
+    assert [p.type for p in case.probes] == ["extent", "point", "gauge", "body", "totals"]
+    assert case.probes[2].interval == 0.002 and case.probes[1].interval is None
+    assert case.body("tank").open_faces == ["+y"]
+
+
+def test_numeric_strings_become_floats():
+    data = minimal()
+    data["bodies"][0]["initial"] = {"velocity": ["1.5", "2*x"]}
+    case = case_from_dict(data)
+    assert case.bodies[0].initial.velocity == [1.5, "2*x"]
+
+
+def test_3d_shapes_and_motion():
+    data = minimal(3)
+    data["bodies"].append(
+        {
+            "name": "drum",
+            "role": "wall",
+            "shape": {
+                "type": "cylinder",
+                "center": [0.5, 0.5, 0.0],
+                "axis": [0, 0, 1],
+                "radius": 0.4,
+                "length": 1.0,
+            },
+            "motion": {"type": "rotation", "center": [0.5, 0.5, 0.0], "rpm": 30},
+        }
+    )
+    case = case_from_dict(data)
+    assert case.bodies[1].motion.axis == [0.0, 0.0, 1.0]
+    assert case.bodies[1].motion.rpm == 30.0
+
+
+def test_rotation_needs_one_rate():
+    data = minimal()
+    data["bodies"].append(
+        {
+            "name": "wheel",
+            "role": "wall",
+            "shape": {"type": "sphere", "center": [0.5, 0.5], "radius": 0.2},
+            "motion": {"type": "rotation", "center": [0.5, 0.5], "rpm": 30, "angular_velocity": 3},
+        }
+    )
+    with pytest.raises(CaseError, match="exactly one of angular_velocity and rpm"):
+        case_from_dict(data)
+
+
+def test_rotation_axis_refused_in_2d():
+    data = minimal()
+    data["bodies"].append(
+        {
+            "name": "wheel",
+            "role": "wall",
+            "shape": {"type": "sphere", "center": [0.5, 0.5], "radius": 0.2},
+            "motion": {"type": "rotation", "center": [0.5, 0.5], "axis": [0, 0, 1], "rpm": 3},
+        }
+    )
+    with pytest.raises(CaseError, match=r"bodies\[1\].motion.axis: axis is for 3D only"):
+        case_from_dict(data)
+
+
+def test_csg_shapes_are_checked_recursively():
+    data = minimal()
+    data["bodies"][0]["shape"] = {
+        "type": "difference",
+        "shapes": [
+            {"type": "box", "min": [0, 0], "max": [1, 1]},
+            {
+                "type": "union",
+                "shapes": [{"type": "sphere", "center": [0.5, 0.5, 0], "radius": 0.1}],
+            },
+        ],
+    }
+    with pytest.raises(CaseError) as info:
+        case_from_dict(data)
+    assert info.value.path == "bodies[0].shape.shapes[1].shapes[0].center"
+    assert "expected 2 numbers (dimensions: 2), got 3" in str(info.value)
+
+
+def test_difference_needs_two_shapes():
+    data = minimal()
+    data["bodies"][0]["shape"] = {
+        "type": "difference",
+        "shapes": [{"type": "box", "min": [0, 0], "max": [1, 1]}],
+    }
+    with pytest.raises(CaseError, match="at least 2 entries"):
+        case_from_dict(data)
+
+
+def test_mesh_defaults(tmp_path):
+    (tmp_path / "part.stl").write_text("solid x\nendsolid x\n")
+    data = minimal(3)
+    data["bodies"].append(
+        {
+            "name": "part",
+            "role": "wall",
+            "shape": {"type": "mesh", "file": "part.stl", "scale": 0.001},
+        }
+    )
+    case = case_from_dict(data, base_dir=tmp_path)
+    shape = case.bodies[1].shape
+    assert shape.translate == [0.0, 0.0, 0.0] and shape.rotate == [0.0, 0.0, 0.0]
+    assert case.resolve_path(shape.file) == tmp_path.resolve() / "part.stl"
+
+
+def test_polygon_refused_in_3d():
+    data = minimal(3)
+    data["bodies"][0]["shape"] = {"type": "polygon", "points": [[0, 0], [1, 0], [0, 1]]}
+    with pytest.raises(CaseError, match="polygon is 2D only"):
+        case_from_dict(data)
+
+
+def test_inlet_must_use_fluid_material_and_be_flat():
+    data = minimal(
+        inlets=[
+            {
+                "name": "gate",
+                "material": "water",
+                "shape": {"type": "box", "min": [0, 0.1], "max": [0, 0.2]},
+                "velocity": [3.0, "0.1*sin(t)"],
+                "stop": 0.5,
+            }
+        ]
+    )
+    case = case_from_dict(data)
+    assert case.inlets[0].start == 0.0
+    data["inlets"][0]["shape"]["max"] = [0.1, 0.2]
+    with pytest.raises(CaseError, match="equal on exactly one axis"):
+        case_from_dict(data)
+
+
+def test_estimate_particles():
+    case = case_from_dict(minimal())
+    assert estimate_particles(case) == {"blob": 100}
+    data = minimal()
+    data["bodies"].append(
+        {
+            "name": "tank",
+            "role": "wall",
+            "open_faces": ["+y"],
+            "shape": {"type": "box", "min": [0, 0], "max": [1, 1]},
+        }
+    )
+    counts = estimate_particles(case_from_dict(data))
+    # 3 faces of length 1 m at 0.1 m spacing, ceil(2 * 1.3) = 3 layers
+    assert counts["tank"] == 90
+
+
+def test_every_field_has_a_description():
+    def models(cls, seen):
+        if cls in seen:
+            return
+        seen.add(cls)
+        for name, field in cls.model_fields.items():
+            assert field.description, f"{cls.__name__}.{name} has no description"
+        for sub in cls.__subclasses__():
+            models(sub, seen)
+
+    from sphcli.case.models import CaseModel
+
+    seen: set = set()
+    models(CaseModel, seen)
+    assert Case in seen and len(seen) > 20
+
+
+def test_every_model_forbids_extra_keys():
+    from sphcli.case.models import CaseModel
+
+    for cls in CaseModel.__subclasses__():
+        assert cls.model_config.get("extra") == "forbid"
+
+
+def test_schema_file_is_current():
+    assert SCHEMA_PATH == ROOT / "schemas" / "case.schema.json"
+    assert SCHEMA_PATH.read_text(encoding="utf-8") == case_json_schema_text(), (
+        "schemas/case.schema.json is stale: run"
+        " `python -c 'from sphcli.case import write_schema; write_schema()'`"
+    )
+    assert json.loads(SCHEMA_PATH.read_text()) == case_json_schema()
+
+
+def test_schema_describes_keys():
+    schema = case_json_schema()
+    assert schema["$schema"].startswith("https://json-schema.org/")
+    assert schema["title"] == "sphcli case"
+    assert schema["additionalProperties"] is False
+    props = schema["properties"]
+    for key in (
+        "name",
+        "dimensions",
+        "domain",
+        "particles",
+        "gravity",
+        "materials",
+        "bodies",
+        "inlets",
+        "time",
+        "output",
+        "probes",
+        "checkpoint",
+        "numerics",
+    ):
+        assert key in props and props[key].get("description"), key
+    assert "[kg/m^3]" in schema["$defs"]["FluidMaterial"]["properties"]["density"]["description"]
