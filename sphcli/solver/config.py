@@ -24,19 +24,16 @@ class MaterialTable:
     viscosity: np.ndarray  # dynamic viscosity mu [Pa s]
     p_background: np.ndarray  # background pressure [Pa]
 
-    @property
-    def b_coef(self) -> np.ndarray:
-        """Tait P0 = rho0 c_s^2 / gamma [Pa]."""
-        return self.rho0 * self.sound_speed**2 / self.gamma
+    b_coef: np.ndarray = field(init=False)  # Tait P0 = rho0 c_s^2 / gamma [Pa]
+    visc_pair: np.ndarray = field(init=False)
 
-    @property
-    def visc_pair(self) -> np.ndarray:
+    def __post_init__(self) -> None:
+        self.b_coef = self.rho0 * self.sound_speed**2 / self.gamma
         mu_a = self.viscosity[:, None]
         mu_b = self.viscosity[None, :]
         total = mu_a + mu_b
-        with np.errstate(invalid="ignore", divide="ignore"):
-            pair = np.where(total > 0.0, 4.0 * mu_a * mu_b / np.where(total > 0, total, 1.0), 0.0)
-        return np.ascontiguousarray(pair)
+        safe = np.where(total > 0.0, total, 1.0)
+        self.visc_pair = np.ascontiguousarray(np.where(total > 0.0, 4.0 * mu_a * mu_b / safe, 0.0))
 
     def index(self, name: str) -> int:
         return self.names.index(name)

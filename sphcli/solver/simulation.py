@@ -14,6 +14,8 @@ The loop knows nothing of output: ``run`` calls an observer after every step, an
 runner (runner.py) writes frames, probes and checkpoints from there.
 """
 
+import time as _time
+from collections import defaultdict
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -76,6 +78,8 @@ class Simulation:
             state.wall.add_field(spec)
         state.counters.setdefault("left_domain", 0)
         self._build_grid()
+        #: wall seconds spent per phase of the step (neighbours, fluid, walls, integrate)
+        self.timers: dict[str, float] = defaultdict(float)
         self._walls_moving = bool(config.motions)
         self._walls_binned = False
         if state.step == 0 and state.dt == 0.0:
@@ -118,12 +122,14 @@ class Simulation:
         wall = st.wall
         mats = cfg.materials
         period = self.grid.period
+        clock = _time.perf_counter()
         if self._walls_moving and len(wall):
             apply_wall_motion(wall, cfg.motions, time, cfg.dim)
         self.fluid_cells.update(fluid["x"])
         if len(wall) and (self._walls_moving or not self._walls_binned):
             self.wall_cells.update(wall["x"])
             self._walls_binned = True
+        clock = self._lap("neighbours", clock)
         tait_pressure(
             fluid["rho"],
             fluid["material"],
@@ -163,6 +169,7 @@ class Simulation:
             fluid["drho"],
             fluid["acc"],
         )
+        clock = self._lap("fluid", clock)
         if not len(wall):
             return
         dynamic = bool(np.any(wall["method"] == DYNAMIC_PARTICLES))
@@ -232,6 +239,12 @@ class Simulation:
             fluid["drho"],
             fluid["acc"],
         )
+        self._lap("walls", clock)
+
+    def _lap(self, phase: str, since: float) -> float:
+        now = _time.perf_counter()
+        self.timers[phase] += now - since
+        return now
 
     def _next_dt(self) -> float:
         cfg = self.config
@@ -279,14 +292,19 @@ class Simulation:
         """Advance one time step of the configured integrator."""
         st = self.state
         cfg = self.config
+        clock = _time.perf_counter()
         if cfg.reorder_interval and st.step % cfg.reorder_interval == 0:
             self._reorder()
+        clock = self._lap("reorder", clock)
+        rates_before = sum(self.timers[k] for k in ("neighbours", "fluid", "walls"))
         if cfg.integrator == "predictor_corrector":
             self._step_predictor_corrector()
         else:
             self._step_symplectic()
         st.step += 1
         st.dt = self._next_dt()
+        rates = sum(self.timers[k] for k in ("neighbours", "fluid", "walls")) - rates_before
+        self.timers["integrate"] += _time.perf_counter() - clock - rates
 
     def _density_sets(self):
         """The particle sets whose density is integrated: fluid, and dynamic walls."""
