@@ -17,6 +17,7 @@ from sphcli.case import CaseError, case_from_dict, case_json_schema, load_case
 from sphcli.case.loader import case_data
 
 EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130
 
 
 def _fail(message: str) -> None:
@@ -36,14 +37,25 @@ def _threads(threads: int | None) -> None:
     numba.set_num_threads(threads)
 
 
+def _interrupted_early() -> None:
+    """Ctrl-C before the time loop (filling particles, compiling): nothing to save."""
+    click.echo("interrupted before the time loop started; nothing was saved", err=True)
+    sys.exit(EXIT_INTERRUPTED)
+
+
 def _load(case_file: str, overrides=(), end: float | None = None):
     overrides = list(overrides)
+    end_override = None
     if end is not None:
-        overrides.append(f"time.end={end!r}")
+        end_override = f"time.end={end!r}"
+        overrides.append(end_override)
     try:
         return load_case(Path(case_file), overrides=overrides)
     except CaseError as exc:
-        _fail(str(exc))
+        message = str(exc)
+        if end_override is not None:  # name the option the user gave
+            message = message.replace(f"--set {end_override}", f"--end {end:g}")
+        _fail(message)
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
@@ -89,6 +101,8 @@ def run(case_file, output_dir, overrides, end, threads, quiet):
         status = start_run(case, Path(output_dir) if output_dir else None, quiet=quiet)
     except CaseError as exc:
         _fail(str(exc))
+    except KeyboardInterrupt:
+        _interrupted_early()
     sys.exit(status)
 
 
@@ -118,10 +132,12 @@ def restart(run_dir, checkpoint, end, force, threads, quiet):
         )
     except (CaseError, RestartError) as exc:
         _fail(str(exc))
+    except KeyboardInterrupt:
+        _interrupted_early()
     sys.exit(status)
 
 
-@main.command()
+@main.command(short_help="Check a case without running it.")
 @click.argument("case_file", type=click.Path(dir_okay=False))
 @click.option(
     "--set", "overrides", multiple=True, metavar="KEY.PATH=VALUE", help="override a case value"
@@ -139,9 +155,12 @@ def validate(case_file, overrides):
         _fail(str(exc))
     sim = Simulation(config, state)
     click.echo(f"{case_file}: valid ({case.dimensions}D case {case.name!r})")
+    empty = []
     for i, body in enumerate(case.bodies):
         count = sum(int((ps["body"] == i).sum()) for ps in state.sets.values())
         click.echo(f"  body {body.name:<16} {body.role:<6} {count:>10} particles")
+        if count == 0:
+            empty.append(f"bodies[{i}] ({body.name})")
     total = state.particle_count()
     nbytes = sum(a.nbytes for ps in state.sets.values() for a in ps.arrays.values())
     click.echo(f"  total {total} particles, state {nbytes / 2**20:.1f} MiB")
@@ -151,6 +170,12 @@ def validate(case_file, overrides):
     )
     steps = case.time.end / sim.state.dt
     click.echo(f"  about {steps:.3g} steps to t = {case.time.end:g} s at the initial dt")
+    for where in empty:
+        click.echo(
+            f"warning: {where} has no particles (is its shape smaller than the spacing, "
+            "or covered by a later body?)",
+            err=True,
+        )
 
 
 @main.command()
@@ -235,3 +260,25 @@ def postprocess_render(run_dir, field, times):
         _fail(str(exc.args[0]))
     for p in paths:
         click.echo(str(p))
+
+
+_NOT_YET = "is not implemented yet (see README.md, Status)"
+
+
+@main.command()
+@click.argument("sweep_file", type=click.Path(dir_okay=False))
+@click.option("--workers", type=int, help="local worker processes")
+@click.option("--scheduler", metavar="ADDRESS", help="Dask scheduler address")
+@click.option("--resume", is_flag=True, help="skip variants that are already done")
+def sweep(sweep_file, workers, scheduler, resume):
+    """A parameter sweep (not implemented yet: exits with status 2)."""
+    _fail(f"{sweep_file}: sphcli sweep {_NOT_YET}")
+
+
+@postprocess.command("sweep")
+@click.argument("output", type=click.Path(file_okay=False))
+@click.option("--x", "x_param", metavar="PARAM", help="parameter key path on the x axis")
+@click.option("--y", "y_metric", metavar="METRIC", help="metric on the y axis")
+def postprocess_sweep(output, x_param, y_metric):
+    """A metric against a parameter (not implemented yet: exits 2)."""
+    _fail(f"{output}: sphcli postprocess sweep {_NOT_YET}")

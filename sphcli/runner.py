@@ -9,8 +9,15 @@ reaches its next multiple of the interval. Schedules are derived from what is on
 (the pvd, probe CSVs, checkpoint time), so a restart continues them without duplicates
 or gaps, and output never changes the state: a restarted run ends bit for bit where the
 uninterrupted one does.
+
+The last step of a run is shortened to land on the end time, which takes the state off
+the path of a longer run. So the checkpoint written at the end also keeps the state of
+the step before (its ``continuation``), and a restart to a later end time continues from
+that one, dropping the outputs after it: ``run --end T/2`` then ``restart --end T``
+gives the same files and final state as ``run --end T``.
 """
 
+import copy
 import json
 import logging
 import math
@@ -28,11 +35,12 @@ from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 from sphcli import __version__
 from sphcli.case.loader import case_hash, dump_case, load_case
 from sphcli.case.models import Case
-from sphcli.io.checkpoints import CheckpointManager, read_checkpoint
+from sphcli.io.checkpoints import CheckpointManager, read_checkpoint, read_continuation
 from sphcli.io.frames import FrameWriter, list_frames
 from sphcli.io.probes import ProbeWriter
 from sphcli.setup import build_config, build_state, probe_context
 from sphcli.solver.simulation import Diverged, Simulation, StepInfo
+from sphcli.solver.state import SimulationState
 
 EXIT_DONE = 0
 EXIT_DIVERGED = 3
@@ -172,6 +180,7 @@ class Run:
         probes: ProbeWriter,
         checkpoints: CheckpointManager,
         quiet: bool,
+        continuation: SimulationState | None = None,
     ):
         self.case = case
         self.sim = sim
@@ -181,6 +190,8 @@ class Run:
         self.probes = probes
         self.checkpoints = checkpoints
         self.quiet = quiet
+        #: the state one step before a shortened last step (see the module docstring)
+        self.continuation = continuation
         state = sim.state
         frame_times = [t for t, _ in list_frames(files.root)] if files.root.exists() else []
         self.frame_schedule = Schedule.after(
@@ -213,8 +224,8 @@ class Run:
         if self.checkpoint_schedule.due(t):
             self._checkpoint()
 
-    def _checkpoint(self) -> Path:
-        path = self.checkpoints.write(self.sim.state, self._meta())
+    def _checkpoint(self, continuation: SimulationState | None = None) -> Path:
+        path = self.checkpoints.write(self.sim.state, self._meta(), continuation)
         self.record.write(
             steps=self.sim.state.step,
             time=self.sim.state.time,
@@ -231,6 +242,14 @@ class Run:
         wall0 = time.perf_counter()
         if st.step == 0:
             self._output(st.time)
+        eps = 1e-12 * max(1.0, abs(end))
+
+        def keep_continuation() -> None:
+            # Simulation.run shortens the next step when it would pass ``end``
+            if st.time < end - eps and st.time + st.dt > end:
+                self.continuation = copy.deepcopy(st)
+
+        keep_continuation()
         console = Console(stderr=True)
         progress = Progress(
             TextColumn("[bold]{task.description}"),
@@ -249,6 +268,7 @@ class Run:
 
             def observer(info: StepInfo) -> bool:
                 self._output(info.time)
+                keep_continuation()
                 now = time.perf_counter()
                 if now - last_update[0] > 0.25:
                     last_update[0] = now
@@ -275,7 +295,14 @@ class Run:
         if status == EXIT_DONE and not self.frames_has(st.time):
             self.frames.write(st)
         if status != EXIT_DIVERGED:
-            self._checkpoint()
+            cont = self.continuation
+            landed = (
+                status == EXIT_DONE
+                and cont is not None
+                and cont.step == st.step - 1
+                and cont.time < st.time
+            )
+            self._checkpoint(cont if landed else None)
         self.probes.close()
         label = {EXIT_DONE: "done", EXIT_DIVERGED: "diverged", EXIT_INTERRUPTED: "interrupted"}
         previous = self.record.data.get("wall_seconds", 0.0)
@@ -380,15 +407,26 @@ def restart_run(
     case = load_case(files.case_yaml, check_resources=False)
     files.name = case.name
     manager = CheckpointManager(files.checkpoints, case.name, case.checkpoint.keep)
+    if checkpoint is not None and not Path(checkpoint).is_file():
+        raise RestartError(f"{checkpoint}: checkpoint file not found")
     path = Path(checkpoint) if checkpoint is not None else manager.latest()
     if path is None or not path.exists():
         raise RestartError(f"{root}: no checkpoint to restart from in {files.checkpoints}")
-    state, meta = read_checkpoint(path)
+    try:
+        state, meta = read_checkpoint(path)
+        continuation = read_continuation(path)
+    except (OSError, KeyError, ValueError) as exc:
+        raise RestartError(f"{path}: not a readable sphcli checkpoint ({exc})") from None
     if meta.get("case_hash") != case_hash(case) and not force:
         raise RestartError(
             f"{files.case_yaml}: the case changed since checkpoint {path.name} was written; "
             "pass --force to restart anyway"
         )
+    end = end if end is not None else case.time.end
+    if continuation is not None and end > state.time + 1e-12 * max(1.0, abs(state.time)):
+        # the checkpoint's last step was shortened to land on the old end time: go on
+        # from the step before it, as the uninterrupted run did
+        state, continuation = continuation, None
     handler = _setup_logging(files.log)
     try:
         config = build_config(case)
@@ -413,8 +451,9 @@ def restart_run(
             ProbeWriter.resume(root, case.probes, ctx, state.time),
             manager,
             quiet,
+            continuation,
         )
-        return run.execute(end if end is not None else case.time.end)
+        return run.execute(end)
     finally:
         log.removeHandler(handler)
         handler.close()

@@ -218,6 +218,7 @@ def build_walls(case: Case, config: SolverConfig) -> ParticleSet:
     wall["rho"][:] = rho0
     wall["mass"][:] = rho0 * dx**dim
     wall["x0"][:] = wall["x"]
+    wall["normal0"][:] = wall["normal"]
     return wall
 
 

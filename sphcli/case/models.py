@@ -624,8 +624,9 @@ class Numerics(CaseModel):
         default=0.1,
         description="delta-SPH density diffusion coefficient delta (Molteni & Colagrossi 2009) [-]",
     )
-    integrator: Literal["symplectic", "predictor_corrector"] = Field(
-        default="symplectic", description="time integrator"
+    integrator: Literal["predictor_corrector", "symplectic"] = Field(
+        default="predictor_corrector",
+        description="time integrator, one rate evaluation per step (sphcli/solver/integrator.py)",
     )
     boundary: Literal["wall_force", "dynamic_particles"] = Field(
         default="dynamic_particles",

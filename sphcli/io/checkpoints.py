@@ -10,6 +10,12 @@ Layout of ``<name>_<step>.h5``::
                           the group's attr ``scalars`` holds the Python
                           int/float/bool/str entries as JSON
 
+    /continuation/        optional: the same layout again (attrs, sets, extra) for
+                          the state one step before the checkpoint's, written at
+                          the end of a run whose last step was shortened to land
+                          on the end time; a restart to a later end continues from
+                          it, so the extended run is the one that never stopped
+
 Floats are stored as float64 and Python floats go through JSON ``repr``, so a round
 trip is bit for bit. A file is written to ``<path>.h5.tmp`` in the same folder and
 moved into place with ``os.replace``: a crash never leaves a half-written ``.h5``.
@@ -44,45 +50,88 @@ def _fsync(path: Path) -> None:
         os.close(fd)
 
 
-def write_checkpoint(path: str | os.PathLike, state: SimulationState, meta: dict) -> Path:
-    """Write ``state`` and the JSON-serialisable ``meta`` to ``path`` atomically."""
+def _write_state(f: h5py.Group, state: SimulationState) -> None:
+    f.attrs["dim"] = int(state.dim)
+    f.attrs["time"] = np.float64(state.time)
+    f.attrs["step"] = np.int64(state.step)
+    f.attrs["dt"] = np.float64(state.dt)
+    f.attrs["set_order"] = json.dumps(list(state.sets))
+    f.attrs["counters"] = json.dumps({k: int(v) for k, v in state.counters.items()})
+    sets = f.create_group("sets")
+    for name, pset in state.sets.items():
+        g = sets.create_group(name)
+        g.attrs["order"] = json.dumps(list(pset.arrays))
+        for key, arr in pset.arrays.items():
+            g.create_dataset(key, data=np.ascontiguousarray(arr))
+    scalars: dict[str, Any] = {}
+    extra = f.create_group("extra")
+    for key, value in state.extra.items():
+        if isinstance(value, np.ndarray):
+            ds = extra.create_dataset(key, data=value)
+            ds.attrs["ndarray"] = True
+        elif isinstance(value, np.generic):
+            ds = extra.create_dataset(key, data=value)
+            ds.attrs["ndarray"] = False
+        elif isinstance(value, bool | int | float | str) or value is None:
+            scalars[key] = value
+        else:
+            raise TypeError(
+                f"state.extra[{key!r}] is a {type(value).__name__}; "
+                "expected an ndarray, a numpy scalar, int, float, bool or str"
+            )
+    extra.attrs["scalars"] = json.dumps(scalars)
+
+
+def _read_state(f: h5py.Group) -> SimulationState:
+    dim = int(f.attrs["dim"])
+    sets: dict[str, ParticleSet] = {}
+    for name in json.loads(f.attrs["set_order"]):
+        g = f["sets"][name]
+        pset = ParticleSet(name, dim)
+        for key in json.loads(g.attrs["order"]):
+            pset.arrays[key] = g[key][...]
+        sets[name] = pset
+    extra: dict[str, Any] = {}
+    for key, ds in f["extra"].items():
+        extra[key] = ds[...] if ds.attrs["ndarray"] else ds[()]
+    extra.update(json.loads(f["extra"].attrs["scalars"]))
+    return SimulationState(
+        dim=dim,
+        sets=sets,
+        time=float(f.attrs["time"]),
+        step=int(f.attrs["step"]),
+        dt=float(f.attrs["dt"]),
+        counters=dict(json.loads(f.attrs["counters"])),
+        extra=extra,
+    )
+
+
+def write_checkpoint(
+    path: str | os.PathLike,
+    state: SimulationState,
+    meta: dict,
+    continuation: SimulationState | None = None,
+) -> Path:
+    """Write ``state`` and the JSON-serialisable ``meta`` to ``path`` atomically.
+
+    ``continuation``: the state one (unshortened) step before ``state``, kept in the
+    file for restarts past ``state.time`` (see the module docstring).
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = _tmp_path(path)
     meta_json = json.dumps(meta)  # fails before anything is written if not serialisable
-    scalars: dict[str, Any] = {}
-    with h5py.File(tmp, "w") as f:
-        f.attrs["format"] = FORMAT
-        f.attrs["format_version"] = FORMAT_VERSION
-        f.attrs["dim"] = int(state.dim)
-        f.attrs["time"] = np.float64(state.time)
-        f.attrs["step"] = np.int64(state.step)
-        f.attrs["dt"] = np.float64(state.dt)
-        f.attrs["set_order"] = json.dumps(list(state.sets))
-        f.attrs["counters"] = json.dumps({k: int(v) for k, v in state.counters.items()})
-        f.attrs["meta"] = meta_json
-        sets = f.create_group("sets")
-        for name, pset in state.sets.items():
-            g = sets.create_group(name)
-            g.attrs["order"] = json.dumps(list(pset.arrays))
-            for key, arr in pset.arrays.items():
-                g.create_dataset(key, data=np.ascontiguousarray(arr))
-        extra = f.create_group("extra")
-        for key, value in state.extra.items():
-            if isinstance(value, np.ndarray):
-                ds = extra.create_dataset(key, data=value)
-                ds.attrs["ndarray"] = True
-            elif isinstance(value, np.generic):
-                ds = extra.create_dataset(key, data=value)
-                ds.attrs["ndarray"] = False
-            elif isinstance(value, bool | int | float | str) or value is None:
-                scalars[key] = value
-            else:
-                raise TypeError(
-                    f"state.extra[{key!r}] is a {type(value).__name__}; "
-                    "expected an ndarray, a numpy scalar, int, float, bool or str"
-                )
-        extra.attrs["scalars"] = json.dumps(scalars)
+    try:
+        with h5py.File(tmp, "w") as f:
+            f.attrs["format"] = FORMAT
+            f.attrs["format_version"] = FORMAT_VERSION
+            f.attrs["meta"] = meta_json
+            _write_state(f, state)
+            if continuation is not None:
+                _write_state(f.create_group("continuation"), continuation)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
     _fsync(tmp)
     os.replace(tmp, path)
     return path
@@ -94,29 +143,21 @@ def read_checkpoint(path: str | os.PathLike) -> tuple[SimulationState, dict]:
     with h5py.File(path, "r") as f:
         if f.attrs.get("format") != FORMAT:
             raise ValueError(f"{path}: not an sphcli checkpoint")
-        dim = int(f.attrs["dim"])
-        sets: dict[str, ParticleSet] = {}
-        for name in json.loads(f.attrs["set_order"]):
-            g = f["sets"][name]
-            pset = ParticleSet(name, dim)
-            for key in json.loads(g.attrs["order"]):
-                pset.arrays[key] = g[key][...]
-            sets[name] = pset
-        extra: dict[str, Any] = {}
-        for key, ds in f["extra"].items():
-            extra[key] = ds[...] if ds.attrs["ndarray"] else ds[()]
-        extra.update(json.loads(f["extra"].attrs["scalars"]))
-        state = SimulationState(
-            dim=dim,
-            sets=sets,
-            time=float(f.attrs["time"]),
-            step=int(f.attrs["step"]),
-            dt=float(f.attrs["dt"]),
-            counters=dict(json.loads(f.attrs["counters"])),
-            extra=extra,
-        )
+        state = _read_state(f)
         meta = json.loads(f.attrs["meta"])
     return state, meta
+
+
+def read_continuation(path: str | os.PathLike) -> SimulationState | None:
+    """The continuation state of a checkpoint (the step before a shortened last
+    step), or None when it has none."""
+    path = Path(path)
+    with h5py.File(path, "r") as f:
+        if f.attrs.get("format") != FORMAT:
+            raise ValueError(f"{path}: not an sphcli checkpoint")
+        if "continuation" not in f:
+            return None
+        return _read_state(f["continuation"])
 
 
 def _is_readable(path: Path) -> bool:
@@ -140,10 +181,12 @@ class CheckpointManager:
     def path_for(self, step: int) -> Path:
         return self.directory / f"{self.name}_{int(step):06d}.h5"
 
-    def write(self, state: SimulationState, meta: dict) -> Path:
+    def write(
+        self, state: SimulationState, meta: dict, continuation: SimulationState | None = None
+    ) -> Path:
         """Write a checkpoint of ``state``, then delete all but the newest ``keep``."""
         self.directory.mkdir(parents=True, exist_ok=True)
-        path = write_checkpoint(self.path_for(state.step), state, meta)
+        path = write_checkpoint(self.path_for(state.step), state, meta, continuation)
         existing = self.list()
         for old in existing[: max(len(existing) - self.keep, 0)]:
             if old != path:

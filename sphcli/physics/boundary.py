@@ -3,7 +3,7 @@
 Wall particles sit on the lattice behind a wall's surface, in as many layers as the
 kernel support needs. Two methods (case key ``boundary.method``):
 
-``wall_force`` (default; the seed: "solid boundaries are typically implemented
+``wall_force`` (the seed: "solid boundaries are typically implemented
 using wall forces"): the wall repels fluid along its normal with a Lennard-Jones-type
 force in the distance s from the wall surface (Monaghan, JCP 110 (1994) 399),
 
@@ -21,15 +21,23 @@ unlike a force summed per particle, see Monaghan & Kajtar, CPC 180 (2009) 1811) 
 grows without bound as s -> 0, so no particle crosses a wall at any speed the time-step
 limit resolves. Wall particles carry no pressure.
 
-``dynamic_particles`` (Crespo et al., CMC 5 (2007) 173; the DualSPHysics default):
+``dynamic_particles`` (default; Crespo et al., CMC 5 (2007) 173; DualSPHysics' too):
 wall particles obey continuity and the equation of state like fluid, are fixed (or
 moved by prescribed motion), and push back through the pressure term.
 
-Both: no-slip walls enter the viscous terms with the velocity 2 v_wall - v~_k, where
-v~_k is the Shepard average of the fluid velocity around wall particle k (Adami, Hu &
-Adams, JCP 231 (2012) 7057), so the discrete shear stress vanishes at the wall surface
-and not half a spacing behind it; free-slip walls leave out the viscous terms. The
-wall-gathers-fluid pass computes v~_k (and, for dynamic particles, d rho_k / dt).
+Both: no-slip walls enter the viscous terms with the velocity Morris, Fox & Zhu
+(JCP 136 (1997) 214) extrapolate for each fluid-wall pair from the fluid particle a at
+distance d_a from the surface to wall particle k at depth d_k behind it,
+
+    v_k = v_w - (d_k / d_a) (v_a - v_w),   so   v_a - v_k = beta (v_a - v_w),
+    beta = 1 + d_k / max(d_a, r0 / 2),
+
+which continues a linear velocity profile through the wall exactly, so the discrete
+shear stress is that of a no-slip surface at the wall and not half a spacing behind it
+(the floor on d_a, a quarter spacing, keeps beta bounded for a particle pressed onto
+the wall; the viscous time-step limit of integrator.py covers the largest beta). Free-slip walls
+leave out the viscous terms. The wall-gathers-fluid pass computes d rho_k / dt for
+dynamic particles.
 """
 
 import numpy as np
@@ -44,13 +52,12 @@ BOUNDARY_METHODS = {"wall_force": WALL_FORCE, "dynamic_particles": DYNAMIC_PARTI
 
 
 @njit(parallel=True, fastmath=True, cache=True)
-def wall_gather_fluid(
+def wall_continuity(
     xw,
     vw,
     drho_w,
     xf,
     vf,
-    rhof,
     massf,
     cell_of_w,
     fcell_start,
@@ -61,12 +68,8 @@ def wall_gather_fluid(
     h,
     norm,
     support,
-    with_continuity,
-    v_shepard,
 ):
-    """Per wall particle: Shepard fluid velocity v~ (``v_shepard``) and, when
-    ``with_continuity``, d rho / dt = sum_f m_f (v_w - v_f) . grad W (``drho_w``).
-    A wall particle with no fluid neighbour gets v~ = its own velocity."""
+    """Dynamic wall particles: d rho_k / dt = sum_f m_f (v_k - v_f) . grad_k W_kf."""
     n, dim = xw.shape
     three = dim == 3
     zlo = -1 if three else 0
@@ -74,10 +77,6 @@ def wall_gather_fluid(
     support2 = support * support
     for k in prange(n):
         cx, cy, cz = cell_coords(cell_of_w[k], ncell)
-        wsum = 0.0
-        s0 = 0.0
-        s1 = 0.0
-        s2 = 0.0
         dr = 0.0
         for oz in range(zlo, zhi):
             kz, sz, okz = wrap_cell(cz + oz, ncell[2], period[2])
@@ -92,36 +91,20 @@ def wall_gather_fluid(
                     if not okx:
                         continue
                     c = kx + ncell[0] * (ky + ncell[1] * kz)
-                    for s in range(fcell_start[c], fcell_start[c + 1]):
-                        i = fcell_order[s]
+                    for slot in range(fcell_start[c], fcell_start[c + 1]):
+                        i = fcell_order[slot]
                         rx = xw[k, 0] - xf[i, 0] + sx
                         ry = xw[k, 1] - xf[i, 1] + sy
                         rz = (xw[k, 2] - xf[i, 2] + sz) if three else 0.0
                         r2 = rx * rx + ry * ry + rz * rz
                         if r2 >= support2:
                             continue
-                        w, f = kernel_wf(kernel, np.sqrt(r2) / h, norm, h)
-                        vol = massf[i] / rhof[i]
-                        wsum += vol * w
-                        s0 += vol * w * vf[i, 0]
-                        s1 += vol * w * vf[i, 1]
-                        if three:
-                            s2 += vol * w * vf[i, 2]
-                        if with_continuity:
-                            ux = vw[k, 0] - vf[i, 0]
-                            uy = vw[k, 1] - vf[i, 1]
-                            uz = (vw[k, 2] - vf[i, 2]) if three else 0.0
-                            dr += massf[i] * (ux * rx + uy * ry + uz * rz) * f
-        if wsum > 0.0:
-            v_shepard[k, 0] = s0 / wsum
-            v_shepard[k, 1] = s1 / wsum
-            if three:
-                v_shepard[k, 2] = s2 / wsum
-        else:
-            for d in range(dim):
-                v_shepard[k, d] = vw[k, d]
-        if with_continuity:
-            drho_w[k] = dr
+                        _, f = kernel_wf(kernel, np.sqrt(r2) / h, norm, h)
+                        ux = vw[k, 0] - vf[i, 0]
+                        uy = vw[k, 1] - vf[i, 1]
+                        uz = (vw[k, 2] - vf[i, 2]) if three else 0.0
+                        dr += massf[i] * (ux * rx + uy * ry + uz * rz) * f
+        drho_w[k] = dr
 
 
 @njit(parallel=True, fastmath=True, cache=True)
@@ -133,7 +116,6 @@ def fluid_wall_rates(
     material,
     xw,
     vw,
-    v_shepard,
     rhow,
     p_over_rho2_w,
     massw,
@@ -163,9 +145,9 @@ def fluid_wall_rates(
     """Fluid particles gather from wall particles; adds into ``drho`` and ``acc``.
 
     ``method[k]`` is WALL_FORCE or DYNAMIC_PARTICLES (module docstring) and ``slip[k]``
-    is 1 for free-slip wall particles, per wall particle so bodies may differ. The
-    wall's viscous partner velocity is 2 v_w - v~ (Adami et al. 2012) and its viscosity
-    that of the fluid particle.
+    is 1 for free-slip wall particles, per wall particle so bodies may differ. No-slip
+    walls are the viscous partner with Morris' extrapolated velocity and the viscosity
+    of the fluid particle.
     """
     n, dim = x.shape
     three = dim == 3
@@ -216,6 +198,8 @@ def fluid_wall_rates(
                         uy = v[i, 1] - vw[k, 1]
                         uz = (v[i, 2] - vw[k, 2]) if three else 0.0
                         ur = ux * rx + uy * ry + uz * rz
+                        nz = normal[k, 2] if three else 0.0
+                        dist = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz - depth[k]
                         coef = 0.0
                         if method[k] == 1:
                             rhok = rhow[k]
@@ -223,8 +207,6 @@ def fluid_wall_rates(
                             coef += p_over_rho2[i] + p_over_rho2_w[k]
                         else:
                             rhok = rhoi
-                            nz = normal[k, 2] if three else 0.0
-                            dist = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz - depth[k]
                             wsum += w
                             if dist < r0:
                                 q = r0 / max(dist, s_min)
@@ -236,12 +218,9 @@ def fluid_wall_rates(
                         if ur < 0.0:
                             coef -= alpha * ci * h * ur * inv * 2.0 / (rhoi + rhok)
                         if slip[k] == 0:
-                            # no-slip: mirrored velocity 2 v_w - v~ as viscous partner
-                            wx = v[i, 0] - (2.0 * vw[k, 0] - v_shepard[k, 0])
-                            wy = v[i, 1] - (2.0 * vw[k, 1] - v_shepard[k, 1])
-                            wz = (v[i, 2] - (2.0 * vw[k, 2] - v_shepard[k, 2])) if three else 0.0
-                            wr = wx * rx + wy * ry + wz * rz
-                            coef -= xi * visc / (rhoi * rhok) * wr * inv
+                            # no-slip: Morris' extrapolated wall velocity, v_a - v_k = beta u
+                            beta = 1.0 + depth[k] / max(dist, 0.5 * r0)
+                            coef -= xi * visc / (rhoi * rhok) * beta * ur * inv
                         g = mk * coef * f
                         ax -= g * rx
                         ay -= g * ry

@@ -91,7 +91,7 @@ def stable_dt(h, c_max, nu_max, vmax, amax, cfl, dt_max):
     """The adaptive time step of the module docstring [s]."""
     limit = h / (c_max + vmax)
     if nu_max > 0.0:
-        limit = min(limit, 0.5 * h * h / nu_max)
+        limit = min(limit, h * h / (6.0 * nu_max))
     if amax > 0.0:
         limit = min(limit, np.sqrt(h / amax))
     dt = cfl * limit

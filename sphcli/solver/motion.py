@@ -8,7 +8,7 @@ it rests where the motion left it.
     linear       x = x0 + u tau                               v = u
     oscillation  x = x0 + A sin(2 pi f tau) e                 v = 2 pi f A cos(2 pi f tau) e
     rotation     x = c + R(omega tau) (x0 - c)                v = omega x (x - c)
-with tau = clip(t, start, stop) - start.
+with tau = clip(t, start, stop) - start. Rotation turns the wall normals too.
 """
 
 import numpy as np
@@ -47,6 +47,7 @@ def apply_wall_motion(wall: ParticleSet, motions: list[WallMotion], t: float, di
             rot = _rotation_matrix(motion.axis, angle)[:dim, :dim]
             rel = (x0 - c) @ rot.T
             x = c + rel
+            wall["normal"][sel] = wall["normal0"][sel] @ rot.T
             omega = motion.omega if active else 0.0
             if dim == 2:
                 v = omega * np.stack([-rel[:, 1], rel[:, 0]], axis=1)

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sphcli.physics.boundary import DYNAMIC_PARTICLES, fluid_wall_rates, wall_gather_fluid
+from sphcli.physics.boundary import DYNAMIC_PARTICLES, fluid_wall_rates, wall_continuity
 from sphcli.physics.fluid import fluid_fluid_rates, tait_pressure
 from sphcli.solver import integrator as integ
 from sphcli.solver.config import SolverConfig
@@ -39,8 +39,8 @@ FLUID_FIELDS = (
 WALL_FIELDS = (
     FieldSpec("x0", vector=True),
     FieldSpec("normal", vector=True),
+    FieldSpec("normal0", vector=True),
     FieldSpec("depth"),
-    FieldSpec("v_shepard", vector=True),
     FieldSpec("drho"),
     FieldSpec("p_over_rho2"),
     FieldSpec("slip", dtype=np.int64),
@@ -125,6 +125,7 @@ class Simulation:
         clock = _time.perf_counter()
         if self._walls_moving and len(wall):
             apply_wall_motion(wall, cfg.motions, time, cfg.dim)
+            wrap_periodic(wall["x"], self.grid.lo, self.grid.period)
         self.fluid_cells.update(fluid["x"])
         if len(wall) and (self._walls_moving or not self._walls_binned):
             self.wall_cells.update(wall["x"])
@@ -184,26 +185,23 @@ class Simulation:
                 wall["p"],
                 wall["p_over_rho2"],
             )
-        wall_gather_fluid(
-            wall["x"],
-            wall["v"],
-            wall["drho"],
-            fluid["x"],
-            fluid["v"],
-            fluid["rho"],
-            fluid["mass"],
-            self.wall_cells.cell_of,
-            self.fluid_cells.cell_start,
-            self.fluid_cells.cell_order,
-            self.grid.ncell,
-            period,
-            cfg.kernel,
-            cfg.h,
-            cfg.norm,
-            cfg.support,
-            dynamic,
-            wall["v_shepard"],
-        )
+            wall_continuity(
+                wall["x"],
+                wall["v"],
+                wall["drho"],
+                fluid["x"],
+                fluid["v"],
+                fluid["mass"],
+                self.wall_cells.cell_of,
+                self.fluid_cells.cell_start,
+                self.fluid_cells.cell_order,
+                self.grid.ncell,
+                period,
+                cfg.kernel,
+                cfg.h,
+                cfg.norm,
+                cfg.support,
+            )
         fluid_wall_rates(
             fluid["x"],
             fluid["v"],
@@ -212,7 +210,6 @@ class Simulation:
             fluid["material"],
             wall["x"],
             wall["v"],
-            wall["v_shepard"],
             wall["rho"],
             wall["p_over_rho2"],
             wall["mass"],

@@ -60,7 +60,7 @@ def test_defaults_are_filled():
     assert (n.artificial_viscosity, n.density_diffusion, n.integrator, n.boundary) == (
         0.01,
         0.1,
-        "symplectic",
+        "predictor_corrector",
         "dynamic_particles",
     )
     assert (n.reorder_interval, n.wall_force_strength, n.viscosity_eta) == (50, 0.05, 0.01)

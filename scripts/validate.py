@@ -1,0 +1,288 @@
+#!/usr/bin/env python
+"""Run the sphcli validation benchmarks at full resolution; write a report and plots.
+
+    python scripts/validate.py [--quick] [--only NAME[,NAME...]] [--out DIR]
+
+Benchmarks (tests/validation/<folder>, runners in tests/validation/validation_bench.py):
+hydrostatic_2d, hydrostatic_3d, poiseuille, couette, taylor_green, dam_break,
+dam_break_fine, spheric2, conservation. ``--quick`` runs the coarse resolutions of the
+default test suite (and SPHERIC 2 at 0.05 m to t = 1.5 s). Writes DIR/report.md (one row
+per check: benchmark, resolution, measured error, tolerance, pass/fail) and one PNG per
+benchmark (simulation against the reference). Exit status 0 when every check passed,
+1 otherwise.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+import traceback
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests" / "validation"))
+
+import analytic  # noqa: E402
+import validation_bench as bench  # noqa: E402
+
+# name: (full-resolution call, quick call)
+BENCHMARKS = {
+    "hydrostatic_2d": (
+        lambda: bench.run_hydrostatic(2, spacing=0.02),
+        lambda: bench.run_hydrostatic(2),
+    ),
+    "hydrostatic_3d": (lambda: bench.run_hydrostatic(3), lambda: bench.run_hydrostatic(3)),
+    "poiseuille": (lambda: bench.run_poiseuille(40), lambda: bench.run_poiseuille(20)),
+    "couette": (lambda: bench.run_couette(40), lambda: bench.run_couette(20)),
+    "taylor_green": (
+        lambda: bench.run_taylor_green(100, end=2.0),
+        lambda: bench.run_taylor_green(50, end=1.0),
+    ),
+    "dam_break": (lambda: bench.run_dam_break(25), lambda: bench.run_dam_break(25)),
+    "dam_break_fine": (lambda: bench.run_dam_break(50), None),
+    "spheric2": (
+        lambda: bench.run_spheric2(0.04, end=3.0),
+        lambda: bench.run_spheric2(0.05, end=1.5),
+    ),
+    "conservation": (
+        lambda: [
+            bench.run_conservation("symplectic"),
+            bench.run_conservation("predictor_corrector"),
+        ],
+        lambda: [
+            bench.run_conservation("symplectic"),
+            bench.run_conservation("predictor_corrector"),
+        ],
+    ),
+}
+
+
+# ---------------------------------------------------------------------------- plots
+
+
+def _plot_hydrostatic(res, ax):
+    for label, (t, p, ref) in ((k, v) for k, v in res.series.items() if k.startswith("p_")):
+        (line,) = ax.plot(t, p, label=f"{label} (SPH)")
+        ax.axhline(ref, color=line.get_color(), ls="--", label=f"{label}: rho0 g d")
+        ax.axhspan(ref * 0.98, ref * 1.02, color=line.get_color(), alpha=0.15)
+    ax.set_xlabel("t")
+    ax.set_ylabel("pressure [Pa]")
+
+
+def _plot_channel(res, axes):
+    exact = analytic.poiseuille if res.benchmark == "poiseuille" else analytic.couette
+    L = 1.0e-3
+    t = res.series["t"]
+    tt = np.linspace(0.0, t.max(), 300)
+    ax = axes[0]
+    for key, y, lab in (("centre", L / 2, "L/2"), ("quarter", L / 4, "L/4")):
+        (line,) = ax.plot(t, res.series[key], "o", ms=3, label=f"SPH u({lab})")
+        ue = np.array([exact(y, s) for s in tt])
+        ax.plot(tt, ue, color=line.get_color(), label=f"series u({lab})")
+        ax.fill_between(
+            tt, ue - 0.02 * 2.5e-5, ue + 0.02 * 2.5e-5, color=line.get_color(), alpha=0.15
+        )
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("u [m/s]")
+    ax.legend(fontsize=7)
+    ax = axes[1]
+    y, u, tend = res.series["profile"]
+    ax.plot(u, y, ".", ms=2, label=f"SPH particles, t = {tend:g} s")
+    yy = np.linspace(0.0, L, 200)
+    for s in bench.MORRIS_TIMES:
+        ax.plot(exact(yy, s), yy, lw=1, label=f"series t = {s:g}")
+    ax.set_xlabel("u [m/s]")
+    ax.set_ylabel("y [m]")
+    ax.legend(fontsize=7)
+
+
+def _plot_taylor_green(res, axes):
+    s = res.series
+    tt = np.linspace(0.0, s["t"].max(), 200)
+    ax = axes[0]
+    ax.semilogy(s["t"], s["ek"], "o", ms=3, label="SPH E_k / E_k0")
+    ax.semilogy(tt, np.exp(-analytic.taylor_green_rate(s["nu"]) * tt), label="exact")
+    ax.semilogy(tt, np.exp(-s["rate"] * tt), "--", label=f"fit, rate {s['rate']:.3f}")
+    ax.set_xlabel("t")
+    ax.legend(fontsize=7)
+    ax = axes[1]
+    ax.plot(s["t"], s["umax"], "o", ms=3, label="SPH |u|_max / U")
+    ax.plot(tt, analytic.taylor_green_umax(tt, nu=s["nu"]), label="exact")
+    ax.set_xlabel("t")
+    ax.legend(fontsize=7)
+
+
+def _plot_dam_break(res, ax):
+    s = res.series
+    ax.plot(s["T"], s["Z"], label="SPH, front = max x + dx/2")
+    ax.plot(s["T"] + s["shift"], s["Z"], "--", label=f"SPH shifted by {s['shift']:.3f}")
+    ax.plot(
+        analytic.MARTIN_MOYCE_1125[:, 0],
+        analytic.MARTIN_MOYCE_1125[:, 1],
+        "ks",
+        ms=4,
+        label="Martin & Moyce a = 1.125 in",
+    )
+    ax.plot(
+        analytic.MARTIN_MOYCE_225[:, 0],
+        analytic.MARTIN_MOYCE_225[:, 1],
+        "k^",
+        ms=4,
+        label="Martin & Moyce a = 2.25 in",
+    )
+    ax.axvspan(*bench.DAM_WINDOW, color="0.9")
+    ax.set_xlim(0, max(4.0, s["T"].max()))
+    ax.set_ylim(0, 6)
+    ax.set_xlabel("T = t sqrt(2 g / a)")
+    ax.set_ylabel("Z = z / a")
+    ax.legend(fontsize=7)
+
+
+def _plot_spheric2(res, axes):
+    s = res.series
+    t = s["t"]
+    ax = axes[0]
+    for name in ("H1", "H2", "H3", "H4"):
+        (line,) = ax.plot(t, s[name], label=f"{name} SPH")
+        if name in analytic.SPHERIC2_SUMMARY:
+            t0, hmax, tmax = analytic.SPHERIC2_SUMMARY[name]
+            ax.plot([t0], [0.01], "|", ms=12, color=line.get_color())
+            ax.plot([tmax], [hmax], "*", ms=10, color=line.get_color(), label=f"{name} exp. max")
+    h4 = analytic.SPHERIC2_H4
+    ax.plot(list(h4), list(h4.values()), "o", color="k", label="H4 experiment")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("height [m]")
+    ax.legend(fontsize=6)
+    ax = axes[1]
+    for name in ("P1", "P3"):
+        (line,) = ax.plot(t, s[name], label=f"{name} SPH")
+        t0, pmax, tmax = analytic.SPHERIC2_SUMMARY[name]
+        ax.plot([tmax], [pmax], "*", ms=10, color=line.get_color(), label=f"{name} exp. max")
+        ax.axvline(t0, color=line.get_color(), ls=":", lw=1)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("pressure [Pa]")
+    ax.legend(fontsize=6)
+
+
+def plot(res, path: Path) -> bool:
+    b = res.benchmark
+    if b.startswith("hydrostatic"):
+        fig, ax = plt.subplots(figsize=(6, 4))
+        _plot_hydrostatic(res, ax)
+        ax.legend(fontsize=7)
+    elif b in ("poiseuille", "couette"):
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+        _plot_channel(res, axes)
+    elif b == "taylor_green":
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+        _plot_taylor_green(res, axes)
+    elif b == "dam_break":
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        _plot_dam_break(res, ax)
+    elif b == "spheric2":
+        fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+        _plot_spheric2(res, axes)
+    else:
+        return False
+    fig.suptitle(f"{b} [{res.resolution}]", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return True
+
+
+# ---------------------------------------------------------------------------- report
+
+
+def _cell(text) -> str:
+    return str(text).replace("|", "\\|").replace("\n", " ")
+
+
+def write_report(out: Path, rows: list, errors: dict, quick: bool) -> Path:
+    lines = [
+        "# sphcli validation report",
+        "",
+        f"Mode: {'quick (coarse)' if quick else 'full resolution'}; "
+        f"generated {time.strftime('%Y-%m-%d %H:%M:%S')}.",
+        "",
+        "| benchmark | resolution | check | measured error | tolerance | result | detail |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for res in rows:
+        for c in res.checks:
+            verdict = "pass" if c.passed else "**FAIL**"
+            lines.append(
+                f"| {res.benchmark} | {_cell(res.resolution)} | {_cell(c.name)} | "
+                f"{c.measured:.4g}{c.unit} | {c.tolerance:.4g}{c.unit} | {verdict} | "
+                f"{_cell(c.detail)} |"
+            )
+    for name, err in errors.items():
+        lines.append(f"| {name} | | did not complete | | | **ERROR** | {_cell(err)} |")
+    lines += ["", "## Runs", ""]
+    for res in rows:
+        lines.append(f"### {res.benchmark} [{res.resolution}]")
+        lines.append("")
+        lines.append(f"- runtime: {res.runtime:.1f} s")
+        for k, v in res.info.items():
+            lines.append(f"- {k}: {v}")
+        png = f"{res.benchmark}.png"
+        if (out / png).exists():
+            lines.append(f"- plot: ![{res.benchmark}]({png})")
+        lines.append("")
+    path = out / "report.md"
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[1])
+    ap.add_argument("--quick", action="store_true", help="coarse resolutions (the default suite)")
+    ap.add_argument(
+        "--only", default="", help="comma-separated benchmark names: " + ", ".join(BENCHMARKS)
+    )
+    ap.add_argument("--out", default="validation_report", help="output folder")
+    args = ap.parse_args(argv)
+    names = [n for n in args.only.split(",") if n] or list(BENCHMARKS)
+    unknown = [n for n in names if n not in BENCHMARKS]
+    if unknown:
+        ap.error(f"unknown benchmark(s) {unknown}; choose from {list(BENCHMARKS)}")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    rows, errors = [], {}
+    for name in names:
+        full, quick = BENCHMARKS[name]
+        fn = quick if args.quick else full
+        if fn is None:
+            print(f"[skip] {name} (full resolution only)", flush=True)
+            continue
+        print(f"[run ] {name} ...", flush=True)
+        clock = time.perf_counter()
+        try:
+            results = fn()
+        except Exception as exc:  # a benchmark that crashes is reported, the rest go on
+            errors[name] = f"{type(exc).__name__}: {exc}".replace("\n", " ")
+            traceback.print_exc()
+            continue
+        results = results if isinstance(results, list) else [results]
+        for res in results:
+            suffix = "_fine" if name.endswith("_fine") else ""
+            if plot(res, out / f"{res.benchmark}{suffix}.png") and suffix:
+                res.benchmark += suffix
+            rows.append(res)
+            print(res.summary(), flush=True)
+        print(f"[done] {name} in {time.perf_counter() - clock:.1f} s", flush=True)
+    path = write_report(out, rows, errors, args.quick)
+    ok = not errors and all(r.passed for r in rows)
+    print(f"report: {path} ({'all passed' if ok else 'FAILURES'})")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,39 @@
+"""Every case in ``cases/`` validates and runs a few steps at a coarse override."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sphcli.case import load_case
+from sphcli.setup import build_simulation
+
+CASES = sorted((Path(__file__).resolve().parents[2] / "cases").glob("*.yaml"))
+#: coarser than any example case: a few hundred particles, compiled kernels reused
+COARSEN = 2.5
+STEPS = 20
+
+
+def test_there_are_cases():
+    assert CASES
+
+
+@pytest.mark.parametrize("path", CASES, ids=[p.stem for p in CASES])
+def test_case_runs_a_few_steps(path):
+    case = load_case(path)
+    assert case.name and case.bodies
+    coarse = load_case(path, [f"particles.spacing={case.particles.spacing * COARSEN!r}"])
+    sim = build_simulation(coarse)
+    state = sim.state
+    n0 = state.particle_count()
+    assert len(state.fluid) > 0
+    end = STEPS * state.dt
+    sim.run(end)
+    assert state.time == pytest.approx(end)
+    assert state.step >= STEPS // 2
+    assert state.particle_count() + state.counters.get("left_domain", 0) == n0
+    for name, pset in state.sets.items():
+        for key, arr in pset.arrays.items():
+            if np.issubdtype(arr.dtype, np.floating):
+                assert np.all(np.isfinite(arr)), f"{path.name}: {name}.{key} is not finite"
+    assert state.dt > 0.0

@@ -1,0 +1,44 @@
+# Hydrostatic tank, 3D: water at rest in a box tank under gravity.
+# Reproduces: p(z) = rho0 g (H - z) (VALIDATION.md section 3); the 2D Adami et al. (2012)
+#   set-up made 3D and coarse: tank 1.0 x 0.5 x 1.0, depth H = 0.9, g = 1, rho0 = 1000,
+#   c0 = 10 sqrt(g H), gravity ramped in over 1.0, measured at t = 2.0.
+# Resolution: spacing 0.05 (20 x 10 x 18 fluid particles).
+# Expected runtime: under a minute on 2 cores.
+# Look at: the point probes p_mid (depth 0.45) and p_low (depth 0.75).
+name: hydrostatic_3d
+description: Hydrostatic tank, 3D
+dimensions: 3
+domain:
+  min: [-0.2, -0.2, -0.2]
+  max: [1.2, 0.7, 1.2]
+particles:
+  spacing: 0.05
+  smoothing_ratio: 1.3
+  kernel: wendland_c2
+gravity: [0.0, 0.0, -1.0]
+materials:
+  water:
+    type: fluid
+    density: 1000.0
+    viscosity: 1.0
+    sound_speed: 9.4868
+bodies:
+  - name: water
+    role: fluid
+    material: water
+    shape: {type: box, min: [0.0, 0.0, 0.0], max: [1.0, 0.5, 0.9]}
+  - name: tank
+    role: wall
+    shape: {type: box, min: [0.0, 0.0, 0.0], max: [1.0, 0.5, 1.0]}
+    open_faces: ["+z"]
+time:
+  end: 2.0
+  cfl: 0.25
+output:
+  interval: 0.1
+probes:
+  - {name: p_mid, type: point, position: [0.5, 0.25, 0.45], fields: [pressure]}
+  - {name: p_low, type: point, position: [0.5, 0.25, 0.15], fields: [pressure]}
+  - {name: totals, type: totals}
+numerics:
+  gravity_ramp: 1.0

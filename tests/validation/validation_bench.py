@@ -1,0 +1,497 @@
+"""Benchmark runners shared by the validation tests and ``scripts/validate.py``.
+
+Each ``run_*`` function loads the benchmark's case (``<folder>/<name>.yaml``) with
+overrides for the resolution, runs it in-process (no run directory is written), samples
+the case's probes at the times it needs with ``sphcli.io.probes.evaluate_probe``, and
+returns a ``Result``: one ``Check`` per asserted quantity (measured error, tolerance,
+pass/fail, a message with the numbers), the series for plots, and the runtime.
+The tests assert ``check.passed`` with ``check.message``; the script tabulates and plots.
+Tolerances are those of the validation issue; they are never tuned to the results.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from analytic import (
+    SPHERIC2_H4,
+    SPHERIC2_P1_MAX_10MS,
+    SPHERIC2_SUMMARY,
+    couette,
+    martin_moyce,
+    poiseuille,
+    taylor_green_rate,
+    taylor_green_umax,
+)
+
+from sphcli.case import load_case
+from sphcli.io.probes import evaluate_probe, snapshot_from_state
+from sphcli.setup import build_config, build_simulation, probe_context
+
+HERE = Path(__file__).resolve().parent
+
+
+@dataclass
+class Check:
+    """One asserted quantity: ``measured`` error against ``tolerance`` (both >= 0)."""
+
+    name: str
+    measured: float
+    tolerance: float
+    unit: str = ""
+    detail: str = ""
+
+    @property
+    def passed(self) -> bool:
+        return bool(np.isfinite(self.measured) and self.measured <= self.tolerance)
+
+    @property
+    def message(self) -> str:
+        verdict = "ok" if self.passed else "FAIL"
+        text = f"{self.name}: {self.measured:.4g}{self.unit} vs tolerance {self.tolerance:.4g}"
+        text += f"{self.unit} [{verdict}]"
+        return text + (f"; {self.detail}" if self.detail else "")
+
+
+@dataclass
+class Result:
+    """What one benchmark run measured."""
+
+    benchmark: str
+    resolution: str
+    checks: list[Check] = field(default_factory=list)
+    series: dict = field(default_factory=dict)
+    info: dict = field(default_factory=dict)
+    runtime: float = 0.0
+
+    @property
+    def passed(self) -> bool:
+        return all(c.passed for c in self.checks)
+
+    def summary(self) -> str:
+        lines = [f"{self.benchmark} [{self.resolution}] ({self.runtime:.1f} s)"]
+        lines += ["  " + c.message for c in self.checks]
+        lines += [f"  {k} = {v}" for k, v in self.info.items()]
+        return "\n".join(lines)
+
+
+def case_path(folder: str, name: str) -> Path:
+    return HERE / folder / f"{name}.yaml"
+
+
+def load(folder: str, name: str, overrides=()):
+    return load_case(case_path(folder, name), overrides=list(overrides))
+
+
+class Runner:
+    """A simulation of a case plus its probe context; samples probes on the live state."""
+
+    def __init__(self, case):
+        self.case = case
+        self.sim = build_simulation(case)
+        self.ctx = probe_context(case, build_config(case))
+        self.probes = {p.name: p for p in case.probes}
+        self.mass0 = float(self.sim.state.fluid["mass"].sum())
+        self.count0 = len(self.sim.state.fluid["mass"])
+
+    @property
+    def state(self):
+        return self.sim.state
+
+    def run_to(self, t: float) -> None:
+        self.sim.run(t)
+
+    def probe(self, name: str) -> list[float]:
+        snap = snapshot_from_state(self.sim.state)
+        return evaluate_probe(self.probes[name], snap, self.ctx, {})
+
+    def probe_mean(self, prefix: str, column: int = 0) -> float:
+        """Mean of one column over every probe whose name starts with ``prefix``."""
+        snap = snapshot_from_state(self.sim.state)
+        cache: dict = {}
+        vals = [
+            evaluate_probe(p, snap, self.ctx, cache)[column]
+            for name, p in self.probes.items()
+            if name.startswith(prefix)
+        ]
+        return float(np.mean(vals))
+
+
+# ---------------------------------------------------------------------------- hydrostatic
+
+HYDRO_TOL = 0.02  # |p - rho g d| / (rho g d) at each depth
+
+
+def run_hydrostatic(dim: int = 2, spacing: float | None = None, end: float = 2.0) -> Result:
+    """Hydrostatic tank: p at two depths within 2 % of rho0 g d after settling; mass
+    conserved; no particle outside the tank."""
+    name = f"hydrostatic_{dim}d"
+    overrides = [f"time.end={end}"]
+    if spacing is not None:
+        overrides.append(f"particles.spacing={spacing}")
+    case = load("hydrostatic", name, overrides)
+    clock = time.perf_counter()
+    run = Runner(case)
+    fluid_box = next(b for b in case.bodies if b.role == "fluid").shape
+    tank = next(b for b in case.bodies if b.role == "wall").shape
+    H = fluid_box.max[-1]
+    g = abs(case.gravity[-1])
+    rho0 = case.materials["water"].density
+    c0 = case.materials["water"].resolved_sound_speed()
+    times, p_mid, p_low, vmax = [], [], [], []
+    t = 0.0
+    while t < end - 1e-12:
+        t = min(t + 0.05, end)
+        run.run_to(t)
+        times.append(t)
+        p_mid.append(run.probe("p_mid")[0])
+        p_low.append(run.probe("p_low")[0])
+        vmax.append(float(np.linalg.norm(run.state.fluid["v"], axis=1).max()))
+    runtime = time.perf_counter() - clock
+    res = Result(name, f"dx = {case.particles.spacing:g}", runtime=runtime)
+    for label, pos, series in (("p_mid", "p_mid", p_mid), ("p_low", "p_low", p_low)):
+        z = run.probes[pos].position[-1]
+        ref = rho0 * g * (H - z)
+        err = abs(series[-1] - ref) / ref
+        res.checks.append(
+            Check(
+                f"{label} (depth {H - z:.3g}) at t = {end:g}",
+                err,
+                HYDRO_TOL,
+                detail=f"p = {series[-1]:.5g} Pa, rho0 g d = {ref:.5g} Pa",
+            )
+        )
+        res.series[label] = (np.array(times), np.array(series), ref)
+    fluid = run.state.fluid
+    mass = float(fluid["mass"].sum())
+    res.checks.append(
+        Check(
+            "mass change",
+            abs(mass - run.mass0) / run.mass0,
+            1e-12,
+            detail=f"{run.count0} -> {len(fluid['mass'])} particles, "
+            f"left domain {run.state.counters.get('left_domain', 0)}",
+        )
+    )
+    x = fluid["x"]
+    lo, hi = np.asarray(tank.min), np.asarray(tank.max)
+    outside = int(np.count_nonzero(np.any((x < lo) | (x > hi), axis=1)))
+    res.checks.append(Check("particles outside the tank", float(outside), 0.0))
+    res.info["max |v| / sqrt(g H) at end"] = f"{vmax[-1] / math.sqrt(g * H):.3g}"
+    res.info["rho range at end"] = f"{fluid['rho'].min():.2f} .. {fluid['rho'].max():.2f}"
+    res.info["c0"] = c0
+    res.series["vmax"] = (np.array(times), np.array(vmax))
+    return res
+
+
+# ---------------------------------------------------------------------------- Morris flows
+
+MORRIS_TIMES = (0.0225, 0.045, 0.1125, 0.5)
+MORRIS_VMAX = 2.5e-5
+MORRIS_TOL = 0.02  # |u_sim - u_exact| / v_max
+
+
+def _run_channel(kind: str, n: int, times=MORRIS_TIMES) -> Result:
+    L = 1.0e-3
+    spacing = L / n
+    case = load(kind, kind, [f"particles.spacing={spacing}", f"time.end={max(times)}"])
+    exact = poiseuille if kind == "poiseuille" else couette
+    clock = time.perf_counter()
+    run = Runner(case)
+    sample_t = sorted(set(np.linspace(0.0, max(times), 41)[1:]) | set(times))
+    rows = []
+    for t in sample_t:
+        run.run_to(t)
+        rows.append((t, run.probe_mean("centre_"), run.probe_mean("quarter_")))
+    runtime = time.perf_counter() - clock
+    res = Result(kind, f"{n} particles across the gap", runtime=runtime)
+    data = np.array(rows)
+    for t in times:
+        row = data[np.argmin(np.abs(data[:, 0] - t))]
+        for col, y, label in ((1, L / 2, "L/2"), (2, L / 4, "L/4")):
+            ref = float(exact(y, t))
+            err = abs(row[col] - ref) / MORRIS_VMAX
+            res.checks.append(
+                Check(
+                    f"u({label}) at t = {t:g}",
+                    err,
+                    MORRIS_TOL,
+                    unit="",
+                    detail=f"u = {row[col]:.4e}, exact {ref:.4e} m/s (error / v_max)",
+                )
+            )
+    res.series["t"] = data[:, 0]
+    res.series["centre"] = data[:, 1]
+    res.series["quarter"] = data[:, 2]
+    fluid = run.state.fluid
+    y = fluid["x"][:, 1]
+    u = fluid["v"][:, 0]
+    res.series["profile"] = (y, u, max(times))
+    res.info["rho range at end"] = f"{fluid['rho'].min():.2f} .. {fluid['rho'].max():.2f}"
+    res.info["max |v_y| / v_max"] = f"{np.abs(fluid['v'][:, 1]).max() / MORRIS_VMAX:.3g}"
+    res.info["steps"] = run.state.step
+    return res
+
+
+def run_poiseuille(n: int = 20, times=MORRIS_TIMES) -> Result:
+    """Start-up Poiseuille flow (Morris et al. 1997) at ``n`` particles across the gap."""
+    return _run_channel("poiseuille", n, times)
+
+
+def run_couette(n: int = 20, times=MORRIS_TIMES) -> Result:
+    """Start-up Couette flow (Morris et al. 1997) at ``n`` particles across the gap."""
+    return _run_channel("couette", n, times)
+
+
+# ---------------------------------------------------------------------------- Taylor-Green
+
+TG_RATE_TOL = 0.05
+
+
+def run_taylor_green(nx: int = 50, end: float = 1.0) -> Result:
+    """Taylor-Green vortex, Re = 100: E_k decay rate from a log-linear fit over (0, end]."""
+    case = load(
+        "taylor_green", "taylor_green", [f"particles.spacing={1.0 / nx}", f"time.end={end}"]
+    )
+    nu = case.materials["fluid"].viscosity / case.materials["fluid"].density
+    clock = time.perf_counter()
+    run = Runner(case)
+    ts, ek, umax = [], [], []
+
+    def sample():
+        f = run.state.fluid
+        v2 = np.einsum("ij,ij->i", f["v"], f["v"])
+        ts.append(run.state.time)
+        ek.append(0.5 * float(np.dot(f["mass"], v2)))
+        umax.append(float(np.sqrt(v2.max())))
+
+    sample()
+    for t in np.linspace(0.0, end, int(round(end / 0.02)) + 1)[1:]:
+        run.run_to(float(t))
+        sample()
+    runtime = time.perf_counter() - clock
+    ts, ek, umax = np.array(ts), np.array(ek), np.array(umax)
+    fit = ts > 0.0
+    slope, _ = np.polyfit(ts[fit], np.log(ek[fit] / ek[0]), 1)
+    rate = -slope
+    exact = taylor_green_rate(nu)
+    res = Result("taylor_green", f"nx = {nx}, t <= {end:g}", runtime=runtime)
+    res.checks.append(
+        Check(
+            f"E_k decay rate (fit over 0 < t <= {end:g})",
+            abs(rate - exact) / exact,
+            TG_RATE_TOL,
+            detail=f"rate {rate:.4f} 1/s, exact 16 pi^2 nu = {exact:.4f} 1/s",
+        )
+    )
+    amp_err = np.abs(umax / umax[0] - taylor_green_umax(ts, nu=nu))[1:] / taylor_green_umax(
+        ts[1:], nu=nu
+    )
+    res.info["u_max amplitude error at t_end"] = f"{amp_err[-1]:.3%}"
+    res.info["u_max amplitude error, max over t"] = f"{amp_err.max():.3%}"
+    res.info["E_k/E_k0 at t_end"] = f"{ek[-1] / ek[0]:.4f} (exact {math.exp(-exact * end):.4f})"
+    res.series = {"t": ts, "ek": ek / ek[0], "umax": umax / umax[0], "rate": rate, "nu": nu}
+    return res
+
+
+# ---------------------------------------------------------------------------- dam break
+
+DAM_TOL = 0.05
+DAM_MAX_SHIFT = 0.25
+DAM_WINDOW = (0.8, 3.0)
+
+
+def run_dam_break(a_over_dx: int = 25) -> Result:
+    """Martin & Moyce surge front; front = max x of the fluid + dx/2 (the outer edge of the
+    front particle's volume); one time-origin shift s in [0, 0.25] of T allowed,
+    comparing Z_sim(T - s) with Z_exp(T)."""
+    case0 = load("dam_break", "dam_break_2d")
+    a = next(b for b in case0.bodies if b.role == "fluid").shape.max[0]
+    dx = a / a_over_dx
+    case = load("dam_break", "dam_break_2d", [f"particles.spacing={dx}"])
+    g = abs(case.gravity[1])
+    tscale = math.sqrt(2.0 * g / a)
+    clock = time.perf_counter()
+    run = Runner(case)
+    ts, front = [0.0], [run.probe("front")[1] + 0.5 * dx]
+    end = case.time.end
+    for t in np.arange(0.002, end + 1e-9, 0.002):
+        run.run_to(float(t))
+        ts.append(float(t))
+        front.append(run.probe("front")[1] + 0.5 * dx)
+    runtime = time.perf_counter() - clock
+    T = np.array(ts) * tscale
+    Z = np.array(front) / a
+    exp = martin_moyce(*DAM_WINDOW)
+    shifts = np.linspace(0.0, DAM_MAX_SHIFT, 251)
+    errs = [np.max(np.abs(np.interp(exp[:, 0] - s, T, Z) - exp[:, 1]) / exp[:, 1]) for s in shifts]
+    best = int(np.argmin(errs))
+    err0 = errs[0]
+    res = Result("dam_break", f"a/dx = {a_over_dx} (a = {a:g} m)", runtime=runtime)
+    zs = np.interp(exp[:, 0] - shifts[best], T, Z)
+    worst = int(np.argmax(np.abs(zs - exp[:, 1]) / exp[:, 1]))
+    res.checks.append(
+        Check(
+            f"front Z, max rel. error over {DAM_WINDOW[0]} <= T <= {DAM_WINDOW[1]}",
+            errs[best],
+            DAM_TOL,
+            detail=f"best shift s = {shifts[best]:.3f} (Z_sim(T - s)); without shift "
+            f"{err0:.3%}; worst at T = {exp[worst, 0]}: Z_sim {zs[worst]:.3f} vs "
+            f"{exp[worst, 1]:.3f}",
+        )
+    )
+    res.info["best shift"] = f"{shifts[best]:.3f}"
+    res.info["error without shift"] = f"{err0:.3%}"
+    res.info["left domain"] = run.state.counters.get("left_domain", 0)
+    res.series = {"T": T, "Z": Z, "shift": shifts[best], "exp": martin_moyce()}
+    return res
+
+
+# ---------------------------------------------------------------------------- SPHERIC 2
+
+
+def run_spheric2(spacing: float = 0.04, end: float = 3.0) -> Result:
+    """SPHERIC test 2 against the experiment's summary numbers (VALIDATION.md section 2).
+
+    Compared: the arrival times of H1-H3 (first H > 1 cm), P1 and P3 (first P > 500 Pa),
+    the maxima of H1-H3 within the run, the P1 maximum (10 ms moving average), and H4 at
+    t = 1, 2, 3 s. Tolerances from the [JUDG] notes of VALIDATION.md: arrival 0.05 s for
+    heights, 0.02 s for P1; H maxima and H4 15 %; P1 maximum 30 %.
+    """
+    case = load("spheric2", "spheric2", [f"particles.spacing={spacing}", f"time.end={end}"])
+    clock = time.perf_counter()
+    run = Runner(case)
+    names = ["H1", "H2", "H3", "H4", "P1", "P3"]
+    rows = []
+    t = 0.0
+    dt_s = 0.005
+    while t < end - 1e-12:
+        t = min(t + dt_s, end)
+        run.run_to(t)
+        snap = snapshot_from_state(run.state)
+        cache: dict = {}
+        rows.append([t] + [evaluate_probe(run.probes[n], snap, run.ctx, cache)[0] for n in names])
+    runtime = time.perf_counter() - clock
+    data = np.array(rows)
+    ts = data[:, 0]
+    sig = {n: np.nan_to_num(data[:, i + 1], nan=0.0) for i, n in enumerate(names)}
+    res = Result("spheric2", f"dx = {spacing:g}, t <= {end:g}", runtime=runtime)
+
+    def arrival(values, threshold):
+        above = np.flatnonzero(values > threshold)
+        return float(ts[above[0]]) if above.size else math.inf
+
+    for n in ("H3", "H2", "H1"):
+        t_ref, h_ref, t_max = SPHERIC2_SUMMARY[n]
+        t_sim = arrival(sig[n], 0.01)
+        res.checks.append(
+            Check(f"{n} arrival", abs(t_sim - t_ref), 0.05, " s", f"{t_sim:.3f} vs {t_ref} s")
+        )
+        if t_max <= end:
+            h_sim = float(sig[n].max())
+            res.checks.append(
+                Check(
+                    f"{n} maximum",
+                    abs(h_sim - h_ref) / h_ref,
+                    0.15,
+                    detail=f"{h_sim:.3f} m at {ts[np.argmax(sig[n])]:.2f} s vs {h_ref} m "
+                    f"at {t_max} s",
+                )
+            )
+    for n, tol in (("P1", 0.02), ("P3", 0.05)):
+        t_ref = SPHERIC2_SUMMARY[n][0]
+        t_sim = arrival(sig[n], 500.0)
+        res.checks.append(
+            Check(f"{n} arrival", abs(t_sim - t_ref), tol, " s", f"{t_sim:.3f} vs {t_ref} s")
+        )
+    k = max(1, int(round(0.01 / dt_s)))
+    p1_avg = np.convolve(sig["P1"], np.ones(k) / k, mode="same")
+    res.checks.append(
+        Check(
+            "P1 maximum (10 ms average)",
+            abs(p1_avg.max() - SPHERIC2_P1_MAX_10MS) / SPHERIC2_P1_MAX_10MS,
+            0.30,
+            detail=f"{p1_avg.max():.0f} Pa at {ts[np.argmax(p1_avg)]:.3f} s vs "
+            f"{SPHERIC2_P1_MAX_10MS:.0f} Pa",
+        )
+    )
+    for t_ref, h_ref in SPHERIC2_H4.items():
+        if 0.0 < t_ref <= end:
+            h_sim = float(np.interp(t_ref, ts, sig["H4"]))
+            res.checks.append(
+                Check(
+                    f"H4 at t = {t_ref:g} s",
+                    abs(h_sim - h_ref) / h_ref,
+                    0.15,
+                    detail=f"{h_sim:.3f} vs {h_ref} m",
+                )
+            )
+    res.series = {"t": ts, **sig}
+    res.info["particles"] = f"{run.count0} fluid, {len(run.state.wall['x'])} wall"
+    return res
+
+
+# ---------------------------------------------------------------------------- conservation
+
+MOMENTUM_TOL = 1e-12
+
+
+def run_conservation(integrator: str = "symplectic", steps: int = 100, seed: int = 1) -> Result:
+    """Periodic box, random velocities (0.1 c_s), no walls: total momentum change after
+    ``steps`` steps relative to sum |m v|, and the exact total mass."""
+    case = load("conservation", "periodic_box", [f"numerics.integrator={integrator}"])
+    run = Runner(case)
+    sim = run.sim
+    f = sim.state.fluid
+    rng = np.random.default_rng(seed)
+    c = case.materials["fluid"].resolved_sound_speed()
+    f["v"][:] = 0.1 * c * rng.standard_normal(f["v"].shape)
+    # the start state had v = 0: recompute the rates, and a dt safe for the new speeds
+    sim.evaluate_rates(sim.state.time)
+    vmax = float(np.linalg.norm(f["v"], axis=1).max())
+    sim.state.dt = case.time.cfl * case.particles.h / (c + vmax)
+    m = f["mass"]
+    p0 = m @ f["v"]
+    scale = float(np.sum(m * np.linalg.norm(f["v"], axis=1)))
+    mass0 = float(m.sum())
+    clock = time.perf_counter()
+    for _ in range(steps):
+        sim.step()
+    runtime = time.perf_counter() - clock
+    f = sim.state.fluid
+    p1 = f["mass"] @ f["v"]
+    drift = float(np.linalg.norm(p1 - p0)) / scale
+    res = Result("conservation", f"{integrator}, {steps} steps", runtime=runtime)
+    res.checks.append(
+        Check(
+            "|P(t) - P(0)| / sum |m v|",
+            drift,
+            MOMENTUM_TOL,
+            detail=f"P(0) = {p0}, P(end) = {p1}",
+        )
+    )
+    res.checks.append(
+        Check(
+            "total mass change",
+            abs(float(f["mass"].sum()) - mass0),
+            0.0,
+            " kg",
+            detail=f"{len(f['mass'])} particles (started {run.count0})",
+        )
+    )
+    res.info["density range"] = f"{f['rho'].min():.4f} .. {f['rho'].max():.4f}"
+    return res
+
+
+def assert_checks(result: Result, startswith: str = "", contains: str = "") -> None:
+    """Assert every check of ``result`` whose name starts with ``startswith`` and contains
+    ``contains``; the message lists all of the benchmark's numbers, so one failure shows
+    the whole picture."""
+    chosen = [c for c in result.checks if c.name.startswith(startswith) and contains in c.name]
+    assert chosen, f"no check {startswith!r}*{contains!r}* in {result.benchmark}"
+    failed = [c for c in chosen if not c.passed]
+    assert not failed, f"{len(failed)} of {len(chosen)} checks failed\n" + result.summary()
