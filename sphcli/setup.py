@@ -150,6 +150,7 @@ def build_config(case: Case) -> SolverConfig:
         dt_min=case.time.dt_min,
         end=case.time.end,
         gravity_ramp=num.gravity_ramp,
+        shifting=num.shifting,
         motions=motions,
         body_names=[b.name for b in case.bodies],
     )

@@ -638,6 +638,11 @@ class Numerics(CaseModel):
     wall_force_strength: PositiveFloat = Field(
         default=0.05, description="repulsive wall-force coefficient K in units of c_s^2 [-]"
     )
+    shifting: NonNegativeFloat = Field(
+        default=0.0,
+        description="particle shifting coefficient A of Lind et al. (2012), 0 = off; "
+        "for long sheared flows without free surface, e.g. 2 [-]",
+    )
     gravity_ramp: NonNegativeFloat = Field(
         default=0.0,
         description="time over which gravity is ramped in smoothly from zero, for settling [s]",

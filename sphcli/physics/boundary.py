@@ -139,10 +139,14 @@ def fluid_wall_rates(
     xi,
     eta2,
     alpha,
+    shifting,
     drho,
     acc,
+    grad_c,
+    kernel_sum,
 ):
-    """Fluid particles gather from wall particles; adds into ``drho`` and ``acc``.
+    """Fluid particles gather from wall particles; adds into ``drho`` and ``acc``
+    (and, when ``shifting``, the wall's share of ``grad_c`` and ``kernel_sum``).
 
     ``method[k]`` is WALL_FORCE or DYNAMIC_PARTICLES (module docstring) and ``slip[k]``
     is 1 for free-slip wall particles, per wall particle so bodies may differ. No-slip
@@ -166,6 +170,10 @@ def fluid_wall_rates(
         ay = 0.0
         az = 0.0
         wsum = 0.0
+        ks = 0.0
+        gcx = 0.0
+        gcy = 0.0
+        gcz = 0.0
         fx = 0.0
         fy = 0.0
         fz = 0.0
@@ -225,6 +233,18 @@ def fluid_wall_rates(
                         ax -= g * rx
                         ay -= g * ry
                         az -= g * rz
+                        if shifting:
+                            vk = mk / rhok
+                            ks += vk * w
+                            gcx += vk * f * rx
+                            gcy += vk * f * ry
+                            gcz += vk * f * rz
+        if shifting:
+            kernel_sum[i] += ks
+            grad_c[i, 0] += gcx
+            grad_c[i, 1] += gcy
+            if three:
+                grad_c[i, 2] += gcz
         if wsum > 0.0:
             ax += fx / wsum
             ay += fy / wsum

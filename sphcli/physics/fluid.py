@@ -99,16 +99,23 @@ def fluid_fluid_rates(
     alpha,
     delta,
     gravity,
+    shifting,
     drho,
     acc,
+    grad_c,
+    kernel_sum,
 ):
     """Fused fluid-fluid pass: continuity, delta-SPH, pressure, Cleary and artificial
-    viscosity; overwrites ``drho`` and ``acc`` (gravity included)."""
+    viscosity; overwrites ``drho`` and ``acc`` (gravity included). When ``shifting``,
+    also the particle-concentration gradient grad C_a = sum_b V_b grad_a W_ab and the
+    kernel sum sum_b V_b W_ab, self included (``grad_c``, ``kernel_sum``, see
+    physics/shifting.py)."""
     n, dim = x.shape
     three = dim == 3
     zlo = -1 if three else 0
     zhi = 2 if three else 1
     support2 = support * support
+    w_self, _ = kernel_wf(kernel, 0.0, norm, h)
     for i in prange(n):
         cx, cy, cz = cell_coords(cell_of[i], ncell)
         mi = material[i]
@@ -127,6 +134,10 @@ def fluid_fluid_rates(
         ay = gravity[1]
         az = gravity[2]
         diff = delta * h * ci
+        ks = 0.0
+        gcx = 0.0
+        gcy = 0.0
+        gcz = 0.0
         for oz in range(zlo, zhi):
             kz, sz, okz = wrap_cell(cz + oz, ncell[2], period[2])
             if not okz:
@@ -150,7 +161,7 @@ def fluid_fluid_rates(
                         r2 = rx * rx + ry * ry + rz * rz
                         if r2 >= support2:
                             continue
-                        _, f = kernel_wf(kernel, np.sqrt(r2) / h, norm, h)
+                        w, f = kernel_wf(kernel, np.sqrt(r2) / h, norm, h)
                         mj = mass[j]
                         rhoj = rho[j]
                         mat_j = material[j]
@@ -163,6 +174,12 @@ def fluid_fluid_rates(
                         grh = gravity[0] * rx + gravity[1] * ry + gravity[2] * rz
                         psi = (2.0 * (pi_ - p[j]) - (rhoi + rhoj) * grh) / (ci * ci)
                         dr += mj * ur * f + diff * (mj / rhoj) * psi * r2 * f * inv
+                        if shifting:
+                            vj = mj / rhoj
+                            ks += vj * w
+                            gcx += vj * f * rx
+                            gcy += vj * f * ry
+                            gcz += vj * f * rz
                         # pressure, artificial and Cleary viscosity
                         coef = pri + p_over_rho2[j]
                         if ur < 0.0:
@@ -179,3 +196,9 @@ def fluid_fluid_rates(
         acc[i, 1] = ay
         if three:
             acc[i, 2] = az
+        if shifting:
+            kernel_sum[i] = ks + mass[i] / rhoi * w_self
+            grad_c[i, 0] = gcx
+            grad_c[i, 1] = gcy
+            if three:
+                grad_c[i, 2] = gcz

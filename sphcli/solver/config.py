@@ -87,6 +87,7 @@ class SolverConfig:
     dt_min: float | None
     end: float
     gravity_ramp: float = 0.0
+    shifting: float = 0.0
     motions: list[WallMotion] = field(default_factory=list)
     body_names: list[str] = field(default_factory=list)
 

@@ -23,6 +23,7 @@ import numpy as np
 
 from sphcli.physics.boundary import DYNAMIC_PARTICLES, fluid_wall_rates, wall_continuity
 from sphcli.physics.fluid import fluid_fluid_rates, tait_pressure
+from sphcli.physics.shifting import SURFACE_KERNEL_SUM, apply_shifting, shifting_coefficient
 from sphcli.solver import integrator as integ
 from sphcli.solver.config import SolverConfig
 from sphcli.solver.motion import apply_wall_motion
@@ -32,6 +33,8 @@ from sphcli.solver.state import FieldSpec, SimulationState
 #: fields the loop keeps on the fluid set besides the base fields
 FLUID_FIELDS = (
     FieldSpec("acc", vector=True),
+    FieldSpec("grad_c", vector=True),
+    FieldSpec("kernel_sum"),
     FieldSpec("drho"),
     FieldSpec("p_over_rho2"),
 )
@@ -142,6 +145,7 @@ class Simulation:
             fluid["p_over_rho2"],
         )
         gravity = cfg.gravity_at(time)
+        shifting = cfg.shifting > 0.0
         fluid_fluid_rates(
             fluid["x"],
             fluid["v"],
@@ -167,8 +171,11 @@ class Simulation:
             cfg.alpha,
             cfg.delta,
             gravity,
+            shifting,
             fluid["drho"],
             fluid["acc"],
+            fluid["grad_c"],
+            fluid["kernel_sum"],
         )
         clock = self._lap("fluid", clock)
         if not len(wall):
@@ -233,8 +240,11 @@ class Simulation:
             cfg.xi,
             cfg.eta2,
             cfg.alpha,
+            shifting,
             fluid["drho"],
             fluid["acc"],
+            fluid["grad_c"],
+            fluid["kernel_sum"],
         )
         self._lap("walls", clock)
 
@@ -298,10 +308,22 @@ class Simulation:
             self._step_predictor_corrector()
         else:
             self._step_symplectic()
+        if cfg.shifting > 0.0:
+            self._shift(st.dt)
         st.step += 1
         st.dt = self._next_dt()
         rates = sum(self.timers[k] for k in ("neighbours", "fluid", "walls")) - rates_before
         self.timers["integrate"] += _time.perf_counter() - clock - rates
+
+    def _shift(self, dt: float) -> None:
+        """Particle shifting after the step (physics/shifting.py)."""
+        fluid = self.state.fluid
+        if not len(fluid):
+            return
+        vmax, _, _ = integ.max_norms(fluid["v"], fluid["acc"])
+        coef = shifting_coefficient(self.config.shifting, self.config.h, vmax, dt)
+        apply_shifting(fluid["x"], fluid["grad_c"], fluid["kernel_sum"], coef, SURFACE_KERNEL_SUM)
+        self._remove_exits()
 
     def _density_sets(self):
         """The particle sets whose density is integrated: fluid, and dynamic walls."""

@@ -41,3 +41,6 @@ probes:
   - {name: totals, type: totals, interval: 0.02}
 numerics:
   artificial_viscosity: 0.0
+  # Fickian particle shifting (Lind et al. 2012) at the top of their range: without it
+  # the square lattice clumps under the vortex's strain and E_k decays 2.7x too fast.
+  shifting: 6.0

@@ -1,0 +1,37 @@
+"""Particle shifting: keeps the particle distribution regular in sheared flow.
+
+Fickian shifting of Lind, Xu, Stansby & Rogers (JCP 231 (2012) 1499), as offered by
+DualSPHysics: after each step every interior particle moves against the gradient of
+the particle concentration C = sum_b V_b W_ab,
+
+    delta r_a = -D grad C_a,      D = A h |v|_max dt,
+
+with A = ``numerics.shifting`` (Lind et al. use A between 1 and 6). The shift is a
+diffusion of particle positions, not of the flow: velocities and densities are left
+as they are. Near a free surface grad C points out of the fluid and shifting would
+spread the surface, so particles whose kernel sum is below ``SURFACE_KERNEL_SUM``
+(truncated support) are not shifted. Off (A = 0) by default: it is for flows without
+free surfaces that stay sheared for long, such as the Taylor-Green vortex, where plain
+weakly compressible SPH turns a square lattice into clumps and decays far too fast.
+"""
+
+from numba import njit, prange
+
+#: kernel sum below which a particle counts as near a free surface and is not shifted
+SURFACE_KERNEL_SUM = 0.95
+
+
+@njit(parallel=True, cache=True)
+def apply_shifting(x, grad_c, kernel_sum, coefficient, surface_threshold):
+    """x -= coefficient * grad C for particles with kernel_sum >= surface_threshold."""
+    n, dim = x.shape
+    for i in prange(n):
+        if kernel_sum[i] < surface_threshold:
+            continue
+        for d in range(dim):
+            x[i, d] -= coefficient * grad_c[i, d]
+
+
+def shifting_coefficient(strength: float, h: float, vmax: float, dt: float) -> float:
+    """D = A h |v|_max dt [m^2] (Lind et al. 2012, eq. 11)."""
+    return float(strength * h * vmax * dt)
