@@ -9,9 +9,13 @@ Two schemes, each with one rate evaluation per step (``numerics.integrator``):
     v^(n+1)     = v^(n+1/2) + dt/2 a^(n+1)
     rho^(n+1)   = rho^(n+1/2) + dt/2 (drho/dt)^(n+1)
 
-``predictor_corrector`` (Monaghan 1989, midpoint form; rates of the last midpoint
-reused as the predictor's):
+``predictor_corrector`` (the default; Monaghan 1989, midpoint form; rates of the last
+midpoint reused as the predictor's):
     y* = y^n + dt/2 f^n,  f* = f(y*),  y^(n+1/2) = y^n + dt/2 f*,  y^(n+1) = 2 y^(n+1/2) - y^n
+
+Seen in the 2D hydrostatic tank with wall-force walls: the leapfrog, whose equation of
+state sees the Euler-predicted rho*, grows a near-wall oscillation at cfl = 0.25 that
+is gone at cfl = 0.1; the predictor-corrector is stable at 0.25, hence the default.
 
 Time step (Monaghan 1992; Morris et al. 1997 for the viscous limit):
     dt = cfl * min( h / (c_max + |v|_max),  0.5 h^2 / nu_max,  sqrt(h / |a|_max) )

@@ -1,0 +1,60 @@
+"""Kernels: normalisation, gradients, support, and the numpy/numba forms agree."""
+
+import numpy as np
+import pytest
+from scipy.integrate import quad
+
+from sphcli.physics import kernels as K
+
+KINDS = [K.WENDLAND_C2, K.CUBIC_SPLINE, K.QUINTIC_SPLINE]
+
+
+@pytest.mark.parametrize("kind", KINDS)
+@pytest.mark.parametrize("dim", [2, 3])
+def test_kernel_integrates_to_one(kind, dim):
+    h = 0.7
+    support = K.support_radius(kind, h)
+    shell = (lambda r: 2.0 * np.pi * r) if dim == 2 else (lambda r: 4.0 * np.pi * r * r)
+    total, _ = quad(lambda r: K.kernel_values(kind, r, h, dim) * shell(r), 0.0, support,
+                    points=[h, 2 * h], limit=200)
+    assert total == pytest.approx(1.0, rel=1e-10)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+@pytest.mark.parametrize("dim", [2, 3])
+def test_derivative_matches_finite_difference(kind, dim):
+    h = 1.3
+    norm = K.normalisation(kind, dim, h)
+    for r in np.linspace(0.05, K.support_radius(kind, h) - 0.05, 23):
+        w, f = K.kernel_wf(kind, r / h, norm, h)
+        assert w == pytest.approx(float(K.kernel_values(kind, r, h, dim)), rel=1e-12)
+        eps = 1e-6
+        dw = (K.kernel_values(kind, r + eps, h, dim) - K.kernel_values(kind, r - eps, h, dim))
+        assert f * r == pytest.approx(float(dw) / (2 * eps), rel=1e-6, abs=1e-12)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_zero_beyond_support(kind):
+    h = 1.0
+    norm = K.normalisation(kind, 2, h)
+    q = K.SUPPORT[kind]
+    assert K.kernel_wf(kind, q, norm, h) == (0.0, 0.0)
+    assert K.kernel_values(kind, np.array([q, q + 1.0]), h, 2).tolist() == [0.0, 0.0]
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_lattice_gradient_sums_to_zero_and_second_moment(kind):
+    """On a full lattice sum_b V grad W = 0 and -sum_b V x_ab (grad W)_x ~ 1."""
+    dx, h = 1.0, 1.3
+    norm = K.normalisation(kind, 2, h)
+    n = 6
+    g = np.arange(-n, n + 1) * dx
+    X, Y = np.meshgrid(g, g, indexing="ij")
+    pts = np.stack([X.ravel(), Y.ravel()], axis=1)
+    pts = pts[np.any(pts != 0.0, axis=1)]
+    r = np.linalg.norm(pts, axis=1)
+    f = np.array([K.kernel_wf(kind, ri / h, norm, h)[1] for ri in r])
+    grad = (-pts * f[:, None]).sum(axis=0) * dx * dx  # r_ab = -pts for a at the origin
+    assert np.allclose(grad, 0.0, atol=1e-12)
+    second = (pts[:, 0] ** 2 * f).sum() * dx * dx
+    assert -second == pytest.approx(1.0, rel=0.03)
