@@ -114,11 +114,24 @@ def _motion(case: Case, index: int, body) -> WallMotion:
     raise _case_error(case, f"{path}.type", f"motion type {m.type!r} is not implemented yet")
 
 
+def _check_periodic(case: Case, support: float) -> None:
+    """A periodic axis must hold three kernel supports (cell list of 3 cells or more)."""
+    for d, periodic in enumerate(case.domain.periodic):
+        length = case.domain.max[d] - case.domain.min[d]
+        if periodic and length < 3.0 * support:
+            raise _case_error(
+                case, "domain.periodic",
+                f"periodic axis {'xyz'[d]} is {length:g} m long, shorter than three kernel "
+                f"supports ({3.0 * support:g} m at h = {case.particles.h:g} m); enlarge the "
+                "domain or refine the spacing")
+
+
 def build_config(case: Case) -> SolverConfig:
     """The solver's numbers and tables for ``case``."""
     dim = case.dimensions
     kind = kernels.kernel_id(case.particles.kernel)
     h = case.particles.h
+    _check_periodic(case, kernels.support_radius(kind, h))
     mats = material_table(case)
     num = case.numerics
     motions = [
@@ -190,6 +203,9 @@ def build_walls(case: Case, config: SolverConfig) -> ParticleSet:
             pts, normals = wall_band(shape, dx, origin, layers, body.fluid_side, body.open_faces)
         except GeometryError as exc:
             raise _case_error(case, f"bodies[{i}]", str(exc)) from exc
+        if not len(pts):
+            raise _case_error(case, f"bodies[{i}].shape",
+                              f"wall body {body.name!r} holds no particle at spacing {dx:g} m")
         sd = shape.signed_distance(pts) if len(pts) else np.zeros(0)
         depth = sd if body.fluid_side == "inside" else -sd
         mat_name = body.material if body.material in case.materials else config.materials.names[0]
@@ -237,6 +253,11 @@ def build_fluid(case: Case, config: SolverConfig, wall: ParticleSet) -> Particle
         if len(wall):
             pts = pts[remove_close(pts, wall["x"], 0.5 * dx)]
         bodies = [(j, p[~shape.contains(p)]) for j, p in bodies]
+        if not len(pts):
+            raise _case_error(
+                case, f"bodies[{i}].shape",
+                f"fluid body {body.name!r} holds no particle at spacing {dx:g} m (the shape is "
+                "smaller than a spacing, or lies behind a wall)")
         bodies.append((i, pts))
     n = sum(len(p) for _, p in bodies)
     fluid = ParticleSet.empty("fluid", dim, n)

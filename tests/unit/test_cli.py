@@ -150,10 +150,10 @@ def test_validate_default_case():
     assert "h = 0.0052 m" in text and "initial dt" in text
 
 
-def test_validate_warns_about_an_empty_body():
+def test_validate_refuses_an_empty_body():
     result = invoke("validate", DEFAULT_CASE, "--set", "bodies[0].shape.max=[0.001, 0.001]")
-    assert_clean_exit(result, 0)
-    assert "warning: bodies[0] (column) has no particles" in result.output
+    assert_usage_error(result, "bodies[0].shape")
+    assert "holds no particle" in result.output
 
 
 # ---------------------------------------------------------------------------- run and its outputs
@@ -378,7 +378,6 @@ def test_restart_refuses_a_changed_case_unless_forced(run_copy):
     assert record["status"] == "done" and record["time"] == pytest.approx(0.03)
 
 
-@pytest.mark.xfail(reason="solver raises ValueError, not a CaseError (reported to the lead)")
 def test_periodic_axis_too_short_is_a_case_error():
     result = invoke(
         "validate",
