@@ -104,12 +104,15 @@ def fluid_fluid_rates(
     acc,
     grad_c,
     kernel_sum,
+    grad_v,
+    grad_rho,
 ):
     """Fused fluid-fluid pass: continuity, delta-SPH, pressure, Cleary and artificial
     viscosity; overwrites ``drho`` and ``acc`` (gravity included). When ``shifting``,
-    also the particle-concentration gradient grad C_a = sum_b V_b grad_a W_ab and the
-    kernel sum sum_b V_b W_ab, self included (``grad_c``, ``kernel_sum``, see
-    physics/shifting.py)."""
+    also the particle-concentration gradient grad C_a = sum_b V_b grad_a W_ab, the
+    kernel sum sum_b V_b W_ab (self included), and the gradients
+    (grad v_a)_kl = sum_b V_b (v_b - v_a)_k (grad_a W_ab)_l and grad rho_a likewise
+    (``grad_c``, ``kernel_sum``, ``grad_v``, ``grad_rho``; see physics/shifting.py)."""
     n, dim = x.shape
     three = dim == 3
     zlo = -1 if three else 0
@@ -138,6 +141,18 @@ def fluid_fluid_rates(
         gcx = 0.0
         gcy = 0.0
         gcz = 0.0
+        grx = 0.0
+        gry = 0.0
+        grz = 0.0
+        g00 = 0.0
+        g01 = 0.0
+        g02 = 0.0
+        g10 = 0.0
+        g11 = 0.0
+        g12 = 0.0
+        g20 = 0.0
+        g21 = 0.0
+        g22 = 0.0
         for oz in range(zlo, zhi):
             kz, sz, okz = wrap_cell(cz + oz, ncell[2], period[2])
             if not okz:
@@ -177,9 +192,26 @@ def fluid_fluid_rates(
                         if shifting:
                             vj = mj / rhoj
                             ks += vj * w
-                            gcx += vj * f * rx
-                            gcy += vj * f * ry
-                            gcz += vj * f * rz
+                            gx = vj * f * rx
+                            gy = vj * f * ry
+                            gz = vj * f * rz
+                            gcx += gx
+                            gcy += gy
+                            gcz += gz
+                            drj = rhoj - rhoi
+                            grx += drj * gx
+                            gry += drj * gy
+                            grz += drj * gz
+                            # ux = v_a - v_b, so v_b - v_a = -u
+                            g00 -= ux * gx
+                            g01 -= ux * gy
+                            g02 -= ux * gz
+                            g10 -= uy * gx
+                            g11 -= uy * gy
+                            g12 -= uy * gz
+                            g20 -= uz * gx
+                            g21 -= uz * gy
+                            g22 -= uz * gz
                         # pressure, artificial and Cleary viscosity
                         coef = pri + p_over_rho2[j]
                         if ur < 0.0:
@@ -200,5 +232,17 @@ def fluid_fluid_rates(
             kernel_sum[i] = ks + mass[i] / rhoi * w_self
             grad_c[i, 0] = gcx
             grad_c[i, 1] = gcy
+            grad_rho[i, 0] = grx
+            grad_rho[i, 1] = gry
+            grad_v[i, 0, 0] = g00
+            grad_v[i, 0, 1] = g01
+            grad_v[i, 1, 0] = g10
+            grad_v[i, 1, 1] = g11
             if three:
                 grad_c[i, 2] = gcz
+                grad_rho[i, 2] = grz
+                grad_v[i, 0, 2] = g02
+                grad_v[i, 1, 2] = g12
+                grad_v[i, 2, 0] = g20
+                grad_v[i, 2, 1] = g21
+                grad_v[i, 2, 2] = g22

@@ -7,8 +7,10 @@ the particle concentration C = sum_b V_b W_ab,
     delta r_a = -D grad C_a,      D = A h |v|_max dt,
 
 with A = ``numerics.shifting`` (Lind et al. use A between 1 and 6). The shift is a
-diffusion of particle positions, not of the flow: velocities and densities are left
-as they are. Near a free surface grad C points out of the fluid and shifting would
+diffusion of particle positions, not of the flow: a shifted particle takes the
+velocity and density of the place it moves to, to first order (Lind et al. eq. 12),
+v_a += delta r . grad v_a and rho_a += delta r . grad rho_a, with the SPH gradients of
+the last rate evaluation. Near a free surface grad C points out of the fluid and shifting would
 spread the surface, so particles whose kernel sum is below ``SURFACE_KERNEL_SUM``
 (truncated support) are not shifted. Off (A = 0) by default: it is for flows without
 free surfaces that stay sheared for long, such as the Taylor-Green vortex, where plain
@@ -22,14 +24,19 @@ SURFACE_KERNEL_SUM = 0.95
 
 
 @njit(parallel=True, cache=True)
-def apply_shifting(x, grad_c, kernel_sum, coefficient, surface_threshold):
-    """x -= coefficient * grad C for particles with kernel_sum >= surface_threshold."""
+def apply_shifting(x, v, rho, grad_c, grad_v, grad_rho, kernel_sum, coefficient, surface_threshold):
+    """x -= coefficient grad C for particles with kernel_sum >= surface_threshold, and
+    v, rho corrected to the new place to first order (v += dr . grad v)."""
     n, dim = x.shape
     for i in prange(n):
         if kernel_sum[i] < surface_threshold:
             continue
-        for d in range(dim):
-            x[i, d] -= coefficient * grad_c[i, d]
+        for axis in range(dim):
+            dr = -coefficient * grad_c[i, axis]
+            x[i, axis] += dr
+            rho[i] += dr * grad_rho[i, axis]
+            for k in range(dim):
+                v[i, k] += dr * grad_v[i, k, axis]
 
 
 def shifting_coefficient(strength: float, h: float, vmax: float, dt: float) -> float:

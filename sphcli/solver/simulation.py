@@ -35,6 +35,8 @@ FLUID_FIELDS = (
     FieldSpec("acc", vector=True),
     FieldSpec("grad_c", vector=True),
     FieldSpec("kernel_sum"),
+    FieldSpec("grad_v", tensor=True),
+    FieldSpec("grad_rho", vector=True),
     FieldSpec("drho"),
     FieldSpec("p_over_rho2"),
 )
@@ -176,6 +178,8 @@ class Simulation:
             fluid["acc"],
             fluid["grad_c"],
             fluid["kernel_sum"],
+            fluid["grad_v"],
+            fluid["grad_rho"],
         )
         clock = self._lap("fluid", clock)
         if not len(wall):
@@ -322,7 +326,17 @@ class Simulation:
             return
         vmax, _, _ = integ.max_norms(fluid["v"], fluid["acc"])
         coef = shifting_coefficient(self.config.shifting, self.config.h, vmax, dt)
-        apply_shifting(fluid["x"], fluid["grad_c"], fluid["kernel_sum"], coef, SURFACE_KERNEL_SUM)
+        apply_shifting(
+            fluid["x"],
+            fluid["v"],
+            fluid["rho"],
+            fluid["grad_c"],
+            fluid["grad_v"],
+            fluid["grad_rho"],
+            fluid["kernel_sum"],
+            coef,
+            SURFACE_KERNEL_SUM,
+        )
         self._remove_exits()
 
     def _density_sets(self):

@@ -31,11 +31,13 @@ import numpy as np
 
 @dataclass(frozen=True)
 class FieldSpec:
-    """A per-particle array a module needs: ``components`` is 1 (scalar) or ``dim``."""
+    """A per-particle array a module needs: a scalar, a ``vector`` (dim components) or a
+    ``tensor`` (dim x dim components)."""
 
     name: str
     vector: bool = False
     dtype: type = np.float64
+    tensor: bool = False
 
 
 BASE_FIELDS = (
@@ -71,7 +73,12 @@ class ParticleSet:
         if spec.name in self.arrays:
             return
         n = len(self) if n is None else n
-        shape = (n, self.dim) if spec.vector else (n,)
+        if spec.tensor:
+            shape = (n, self.dim, self.dim)
+        elif spec.vector:
+            shape = (n, self.dim)
+        else:
+            shape = (n,)
         self.arrays[spec.name] = np.zeros(shape, dtype=spec.dtype)
 
     def __len__(self) -> int:

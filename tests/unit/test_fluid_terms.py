@@ -9,8 +9,20 @@ from sphcli.physics.fluid import fluid_fluid_rates, tait_pressure, viscous_xi
 from sphcli.solver.neighbours import CellGrid, CellList
 
 
-def _rates(x, v, rho, mass, kind=K.QUINTIC_SPLINE, h=2.0, mu=1.0, c=10.0, period=None,
-           lo=None, hi=None, gravity=(0.0, 0.0, 0.0)):
+def _rates(
+    x,
+    v,
+    rho,
+    mass,
+    kind=K.QUINTIC_SPLINE,
+    h=2.0,
+    mu=1.0,
+    c=10.0,
+    period=None,
+    lo=None,
+    hi=None,
+    gravity=(0.0, 0.0, 0.0),
+):
     n, dim = x.shape
     material = np.zeros(n, dtype=np.int64)
     rho0 = np.array([1.0])
@@ -29,10 +41,37 @@ def _rates(x, v, rho, mass, kind=K.QUINTIC_SPLINE, h=2.0, mu=1.0, c=10.0, period
     acc = np.zeros((n, dim))
     visc_pair = np.array([[2.0 * mu]])
     fluid_fluid_rates(
-        x, v, rho, p, pr, mass, material, cells.cell_of, cells.cell_start, cells.cell_order,
-        grid.ncell, grid.period, kind, h, K.normalisation(kind, dim, h), support, rho0,
-        np.array([c]), visc_pair, viscous_xi(dim), 1e-8 * h * h, 0.0, 0.0,
-        np.array(gravity, dtype=float), False, drho, acc, np.zeros((n, dim)), np.zeros(n),
+        x,
+        v,
+        rho,
+        p,
+        pr,
+        mass,
+        material,
+        cells.cell_of,
+        cells.cell_start,
+        cells.cell_order,
+        grid.ncell,
+        grid.period,
+        kind,
+        h,
+        K.normalisation(kind, dim, h),
+        support,
+        rho0,
+        np.array([c]),
+        visc_pair,
+        viscous_xi(dim),
+        1e-8 * h * h,
+        0.0,
+        0.0,
+        np.array(gravity, dtype=float),
+        False,
+        drho,
+        acc,
+        np.zeros((n, dim)),
+        np.zeros(n),
+        np.zeros((n, dim, dim)),
+        np.zeros((n, dim)),
     )
     return drho, acc, p
 
@@ -96,8 +135,9 @@ def test_cell_list_finds_every_neighbour(periodic):
     v = rng.normal(size=x.shape)
     rho = np.ones(len(x))
     mass = np.ones(len(x))
-    drho, _, _ = _rates(x, v, rho, mass, kind=kind, h=h, mu=0.0, period=list(periodic),
-                        lo=lo, hi=hi)
+    drho, _, _ = _rates(
+        x, v, rho, mass, kind=kind, h=h, mu=0.0, period=list(periodic), lo=lo, hi=hi
+    )
     norm = K.normalisation(kind, 2, h)
     expected = np.zeros(len(x))
     for i in range(len(x)):

@@ -15,8 +15,13 @@ def test_kernel_integrates_to_one(kind, dim):
     h = 0.7
     support = K.support_radius(kind, h)
     shell = (lambda r: 2.0 * np.pi * r) if dim == 2 else (lambda r: 4.0 * np.pi * r * r)
-    total, _ = quad(lambda r: K.kernel_values(kind, r, h, dim) * shell(r), 0.0, support,
-                    points=[h, 2 * h], limit=200)
+    total, _ = quad(
+        lambda r: K.kernel_values(kind, r, h, dim) * shell(r),
+        0.0,
+        support,
+        points=[h, 2 * h],
+        limit=200,
+    )
     assert total == pytest.approx(1.0, rel=1e-10)
 
 
@@ -29,7 +34,7 @@ def test_derivative_matches_finite_difference(kind, dim):
         w, f = K.kernel_wf(kind, r / h, norm, h)
         assert w == pytest.approx(float(K.kernel_values(kind, r, h, dim)), rel=1e-12)
         eps = 1e-6
-        dw = (K.kernel_values(kind, r + eps, h, dim) - K.kernel_values(kind, r - eps, h, dim))
+        dw = K.kernel_values(kind, r + eps, h, dim) - K.kernel_values(kind, r - eps, h, dim)
         assert f * r == pytest.approx(float(dw) / (2 * eps), rel=1e-6, abs=1e-12)
 
 
