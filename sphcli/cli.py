@@ -262,23 +262,83 @@ def postprocess_render(run_dir, field, times):
         click.echo(str(p))
 
 
-_NOT_YET = "is not implemented yet (see README.md, Status)"
-
-
-@main.command()
+@main.command(short_help="A parameter sweep, locally or on a Dask cluster.")
 @click.argument("sweep_file", type=click.Path(dir_okay=False))
-@click.option("--workers", type=int, help="local worker processes")
-@click.option("--scheduler", metavar="ADDRESS", help="Dask scheduler address")
-@click.option("--resume", is_flag=True, help="skip variants that are already done")
+@click.option(
+    "--workers",
+    type=click.IntRange(min=1),
+    default=1,
+    show_default=True,
+    help="variants at a time in local processes (numba threads = cores // workers)",
+)
+@click.option(
+    "--scheduler",
+    metavar="ADDRESS",
+    help="Dask scheduler (tcp://host:port): each variant one task; output on a shared path",
+)
+@click.option(
+    "--resume",
+    is_flag=True,
+    help="keep variants already done, continue interrupted ones, re-run the rest",
+)
 def sweep(sweep_file, workers, scheduler, resume):
-    """A parameter sweep (not implemented yet: exits with status 2)."""
-    _fail(f"{sweep_file}: sphcli sweep {_NOT_YET}")
+    """Run the variants of SWEEP_FILE; write OUTPUT/summary.csv and OUTPUT/sweep.json.
+
+    Each variant is a run directory OUTPUT/v000, OUTPUT/v001, ... that can be restarted
+    or post-processed on its own. Exit status: 0 every variant done; 1 some variant
+    failed or diverged (see summary.csv); 2 the sweep file is wrong (nothing ran);
+    130 interrupted (--resume continues).
+    """
+    from sphcli.sweep import load_sweep, run_sweep
+
+    try:
+        spec = load_sweep(sweep_file)
+    except CaseError as exc:
+        _fail(str(exc))
+    where = f"on {scheduler}" if scheduler else f"with {workers} worker(s)"
+    click.echo(f"{sweep_file}: {len(spec.variants)} variants into {spec.output} {where}", err=True)
+    try:
+        rows = run_sweep(
+            sweep_file, workers=workers, scheduler=scheduler, resume=resume, verbose=True
+        )
+    except CaseError as exc:
+        _fail(str(exc))
+    except KeyboardInterrupt:
+        click.echo(
+            f"interrupted: partial summary in {spec.output / 'summary.csv'}; "
+            "sphcli sweep --resume continues",
+            err=True,
+        )
+        sys.exit(EXIT_INTERRUPTED)
+    counts = {s: sum(r["status"] == s for r in rows) for s in ("done", "failed", "diverged")}
+    click.echo(
+        f"{counts['done']} done, {counts['failed']} failed, {counts['diverged']} diverged; "
+        f"summary: {spec.output / 'summary.csv'}"
+    )
+    sys.exit(0 if counts["done"] == len(rows) else 1)
 
 
 @postprocess.command("sweep")
 @click.argument("output", type=click.Path(file_okay=False))
-@click.option("--x", "x_param", metavar="PARAM", help="parameter key path on the x axis")
-@click.option("--y", "y_metric", metavar="METRIC", help="metric on the y axis")
+@click.option(
+    "--x",
+    "x_param",
+    metavar="PARAM",
+    help="parameter key path on the x axis (default: the only one)",
+)
+@click.option(
+    "--y", "y_metric", metavar="METRIC", help="metric on the y axis (default: the only one)"
+)
 def postprocess_sweep(output, x_param, y_metric):
-    """A metric against a parameter (not implemented yet: exits 2)."""
-    _fail(f"{output}: sphcli postprocess sweep {_NOT_YET}")
+    """A metric against a parameter from OUTPUT/summary.csv, as OUTPUT/<METRIC>_vs_<PARAM>.png.
+
+    One line per combination of the other parameters; a log x axis when the values span
+    more than a decade. Only variants that are done are plotted.
+    """
+    from sphcli.plots import plot_sweep
+
+    try:
+        path = plot_sweep(Path(output), x_param, y_metric)
+    except ValueError as exc:
+        _fail(f"{output}: {exc}")
+    click.echo(str(path))

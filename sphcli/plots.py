@@ -64,3 +64,60 @@ def render_frames(run_dir: Path, dim: int, field: str, times: list[float] | None
         plt.close(fig)
         paths.append(out)
     return paths
+
+
+def plot_sweep(output: Path, x_param: str | None, y_metric: str | None) -> Path:
+    """``<output>/<metric>_vs_<param>.png``: a sweep metric against one parameter.
+
+    One line per combination of the other parameters; a log x axis when the values are
+    positive and span more than a decade. Only variants that are ``done`` are drawn.
+    A wrong folder, parameter or metric is a ``ValueError`` with a readable message.
+    """
+    from sphcli.sweep import SUMMARY, read_summary
+
+    output = Path(output)
+    if not (output / SUMMARY).is_file():
+        raise ValueError(f"not a sweep output folder (no {SUMMARY})")
+    rows, doc = read_summary(output)
+    columns = doc.get("columns") or (list(rows[0]) if rows else [])
+    definition = doc.get("definition", {})
+    params = list(definition.get("parameters", {}))
+    metrics = [m["name"] for m in definition.get("metrics", [])]
+    if not params:  # no sweep.json: the columns between variant and the metrics
+        fixed = {"variant", "status", "wall_seconds", "message"}
+        params = [c for c in columns if c not in fixed]
+    x_param = x_param or (params[0] if len(params) == 1 else None)
+    y_metric = y_metric or (metrics[0] if len(metrics) == 1 else None)
+    if x_param not in params:
+        raise ValueError(f"--x: give one of the parameters: {', '.join(params)}")
+    if y_metric not in metrics:
+        raise ValueError(f"--y: give one of the metrics: {', '.join(metrics) or 'none'}")
+    done = [r for r in rows if r.get("status") == "done"]
+    if any(not isinstance(r[x_param], float) for r in done):
+        raise ValueError(f"--x {x_param}: the parameter's values are not numbers")
+    others = [p for p in params if p != x_param]
+    groups: dict[tuple, list[tuple[float, float]]] = {}
+    for r in done:
+        groups.setdefault(tuple(r[p] for p in others), []).append((r[x_param], r[y_metric]))
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    xs_all = [x for pts in groups.values() for x, _ in pts]
+    for key, pts in groups.items():
+        pts.sort()
+        label = ", ".join(
+            f"{p} = {v:g}" if isinstance(v, float) else f"{p} = {v}"
+            for p, v in zip(others, key, strict=True)
+        )
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label=label or None)
+    if xs_all and min(xs_all) > 0 and max(xs_all) / min(xs_all) > 10.0:
+        ax.set_xscale("log")
+    ax.set_xlabel(x_param)
+    ax.set_ylabel(y_metric)
+    ax.set_title(f"{y_metric} against {x_param} ({len(done)} of {len(rows)} variants done)")
+    if others:
+        ax.legend(fontsize="small")
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    out = output / f"{y_metric}_vs_{x_param}.png"
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out

@@ -100,6 +100,7 @@ def fluid_fluid_rates(
     delta,
     gravity,
     shifting,
+    spacing,
     drho,
     acc,
     grad_c,
@@ -109,7 +110,7 @@ def fluid_fluid_rates(
 ):
     """Fused fluid-fluid pass: continuity, delta-SPH, pressure, Cleary and artificial
     viscosity; overwrites ``drho`` and ``acc`` (gravity included). When ``shifting``,
-    also the particle-concentration gradient grad C_a = sum_b V_b grad_a W_ab, the
+    also the shifting gradient sum_b V_b [1 + 0.2 (W_ab / W(spacing))^4] grad_a W_ab, the
     kernel sum sum_b V_b W_ab (self included), and the gradients
     (grad v_a)_kl = sum_b V_b (v_b - v_a)_k (grad_a W_ab)_l and grad rho_a likewise
     (``grad_c``, ``kernel_sum``, ``grad_v``, ``grad_rho``; see physics/shifting.py)."""
@@ -119,6 +120,7 @@ def fluid_fluid_rates(
     zhi = 2 if three else 1
     support2 = support * support
     w_self, _ = kernel_wf(kernel, 0.0, norm, h)
+    w_dx, _ = kernel_wf(kernel, spacing / h, norm, h)
     for i in prange(n):
         cx, cy, cz = cell_coords(cell_of[i], ncell)
         mi = material[i]
@@ -195,9 +197,11 @@ def fluid_fluid_rates(
                             gx = vj * f * rx
                             gy = vj * f * ry
                             gz = vj * f * rz
-                            gcx += gx
-                            gcy += gy
-                            gcz += gz
+                            rr = w / w_dx
+                            anti = 1.0 + 0.2 * rr * rr * rr * rr
+                            gcx += anti * gx
+                            gcy += anti * gy
+                            gcz += anti * gz
                             drj = rhoj - rhoi
                             grx += drj * gx
                             gry += drj * gy

@@ -174,6 +174,7 @@ class Simulation:
             cfg.delta,
             gravity,
             shifting,
+            cfg.spacing,
             fluid["drho"],
             fluid["acc"],
             fluid["grad_c"],

@@ -66,6 +66,7 @@ def _rates(
         0.0,
         np.array(gravity, dtype=float),
         False,
+        1.0,
         drho,
         acc,
         np.zeros((n, dim)),
