@@ -60,10 +60,10 @@ class CellGrid:
         return int(np.prod(self.ncell))
 
 
-@njit(cache=True)
+@njit(parallel=True, cache=True)
 def _cell_index(x, lo, cell_size, ncell, out):
     n, dim = x.shape
-    for i in range(n):
+    for i in prange(n):
         c = 0
         stride = 1
         for d in range(dim):
@@ -127,12 +127,12 @@ def wrap_periodic(x, lo, period):
                     x[i, d] = lo[d] + s - np.floor(s / period[d]) * period[d]
 
 
-@njit(cache=True)
+@njit(parallel=True, cache=True)
 def outside_box(x, lo, hi, period):
     """Mask of particles outside [lo, hi] on non-periodic axes."""
     n, dim = x.shape
     out = np.zeros(n, dtype=np.bool_)
-    for i in range(n):
+    for i in prange(n):
         for d in range(dim):
             if period[d] == 0.0 and (x[i, d] < lo[d] or x[i, d] > hi[d]):
                 out[i] = True

@@ -318,11 +318,16 @@ def run_dam_break(a_over_dx: int = 25) -> Result:
     clock = time.perf_counter()
     run = Runner(case)
     ts, front = [0.0], [run.probe("front")[1] + 0.5 * dx]
+    tank = next(b for b in case.bodies if b.role == "wall").shape
+    crossed = 0  # fluid particles found behind the tank's floor or side walls
     end = case.time.end
     for t in np.arange(0.002, end + 1e-9, 0.002):
         run.run_to(float(t))
         ts.append(float(t))
         front.append(run.probe("front")[1] + 0.5 * dx)
+        x = run.state.fluid["x"]
+        behind = (x[:, 0] < tank.min[0]) | (x[:, 0] > tank.max[0]) | (x[:, 1] < tank.min[1])
+        crossed = max(crossed, int(behind.sum()))
     runtime = time.perf_counter() - clock
     T = np.array(ts) * tscale
     Z = np.array(front) / a
@@ -343,6 +348,11 @@ def run_dam_break(a_over_dx: int = 25) -> Result:
             f"{err0:.3%}; worst at T = {exp[worst, 0]}: Z_sim {zs[worst]:.3f} vs "
             f"{exp[worst, 1]:.3f}",
         )
+    )
+    lost = run.state.counters.get("left_domain", 0)
+    res.checks.append(
+        Check("fluid particles behind a wall or out of the domain", float(crossed + lost), 0.0,
+              detail=f"max {crossed} behind the tank walls at a sample time, {lost} left")
     )
     res.info["best shift"] = f"{shifts[best]:.3f}"
     res.info["error without shift"] = f"{err0:.3%}"

@@ -41,6 +41,7 @@ probes:
   - {name: totals, type: totals, interval: 0.02}
 numerics:
   artificial_viscosity: 0.0
-  # Fickian particle shifting (Lind et al. 2012) at the top of their range: without it
-  # the square lattice clumps under the vortex's strain and E_k decays 2.7x too fast.
+  # Particle shifting (Lind et al. 2012, with the anti-clumping factor of Sun et al.
+  # 2017) at the top of Lind's range: without it the square lattice clumps under the
+  # vortex's strain and E_k decays 2.7x too fast; with it, 8 % too fast.
   shifting: 6.0

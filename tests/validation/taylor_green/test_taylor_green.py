@@ -9,8 +9,8 @@ from validation_bench import assert_checks, run_taylor_green
 
 @pytest.mark.xfail(
     strict=True,
-    reason="known gap: weakly compressible SPH with shifting A = 6 still decays about 1.6x "
-    "too fast (the lattice clumps under strain); needs transport-velocity or delta+-SPH",
+    reason="known gap: with delta+-style shifting (A = 6) E_k decays 8 % too fast at nx = 50 "
+    "and at nx = 100 (numerical KE -> compression exchange of WCSPH at Ma = 0.1)",
 )
 def test_energy_decay_rate_nx50():
     res = run_taylor_green(nx=50, end=1.0)
