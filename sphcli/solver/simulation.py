@@ -33,12 +33,15 @@ from sphcli.solver.state import FieldSpec, SimulationState
 #: fields the loop keeps on the fluid set besides the base fields
 FLUID_FIELDS = (
     FieldSpec("acc", vector=True),
+    FieldSpec("drho"),
+    FieldSpec("p_over_rho2"),
+)
+#: fields of the fluid set that only particle shifting needs (allocated when it is on)
+SHIFTING_FIELDS = (
     FieldSpec("grad_c", vector=True),
     FieldSpec("kernel_sum"),
     FieldSpec("grad_v", tensor=True),
     FieldSpec("grad_rho", vector=True),
-    FieldSpec("drho"),
-    FieldSpec("p_over_rho2"),
 )
 #: fields of the wall set (x0: reference position for prescribed motion)
 WALL_FIELDS = (
@@ -77,7 +80,7 @@ class Simulation:
     def __init__(self, config: SolverConfig, state: SimulationState):
         self.config = config
         self.state = state
-        for spec in FLUID_FIELDS:
+        for spec in FLUID_FIELDS + (SHIFTING_FIELDS if config.shifting > 0.0 else ()):
             state.fluid.add_field(spec)
         for spec in WALL_FIELDS:
             state.wall.add_field(spec)
@@ -148,6 +151,7 @@ class Simulation:
         )
         gravity = cfg.gravity_at(time)
         shifting = cfg.shifting > 0.0
+        grad_c, kernel_sum, grad_v, grad_rho = self._shifting_arrays()
         fluid_fluid_rates(
             fluid["x"],
             fluid["v"],
@@ -177,10 +181,10 @@ class Simulation:
             cfg.spacing,
             fluid["drho"],
             fluid["acc"],
-            fluid["grad_c"],
-            fluid["kernel_sum"],
-            fluid["grad_v"],
-            fluid["grad_rho"],
+            grad_c,
+            kernel_sum,
+            grad_v,
+            grad_rho,
         )
         clock = self._lap("fluid", clock)
         if not len(wall):
@@ -248,10 +252,18 @@ class Simulation:
             shifting,
             fluid["drho"],
             fluid["acc"],
-            fluid["grad_c"],
-            fluid["kernel_sum"],
+            grad_c,
+            kernel_sum,
         )
         self._lap("walls", clock)
+
+    def _shifting_arrays(self):
+        """The shifting outputs of the pair passes; empty placeholders when it is off."""
+        fluid = self.state.fluid
+        if self.config.shifting > 0.0:
+            return fluid["grad_c"], fluid["kernel_sum"], fluid["grad_v"], fluid["grad_rho"]
+        dim = self.config.dim
+        return np.zeros((0, dim)), np.zeros(0), np.zeros((0, dim, dim)), np.zeros((0, dim))
 
     def _lap(self, phase: str, since: float) -> float:
         now = _time.perf_counter()
