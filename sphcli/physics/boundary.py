@@ -19,7 +19,10 @@ s_ak = (x_a - x_k) . n_k - d_k; the force on a is the kernel-weighted mean
 which is the same everywhere along a flat wall (no ripple between wall particles,
 unlike a force summed per particle, see Monaghan & Kajtar, CPC 180 (2009) 1811) and
 grows without bound as s -> 0, so no particle crosses a wall at any speed the time-step
-limit resolves. Wall particles carry no pressure.
+limit resolves. Wall particles carry no pressure. Not the default: next to a repulsive
+wall the truncated kernel pulls the first fluid rows toward it with several hundred
+m/s^2 at 0.6 m depth, which only this force balances, and a resting tank settles far
+more slowly than with dynamic particles (10 % pressure error at t = 2 s against 0.2 %).
 
 ``dynamic_particles`` (default; Crespo et al., CMC 5 (2007) 173; DualSPHysics' too):
 wall particles obey continuity and the equation of state like fluid, are fixed (or
@@ -35,9 +38,9 @@ distance d_a from the surface to wall particle k at depth d_k behind it,
 which continues a linear velocity profile through the wall exactly, so the discrete
 shear stress is that of a no-slip surface at the wall and not half a spacing behind it
 (the floor on d_a, a quarter spacing, keeps beta bounded for a particle pressed onto
-the wall; the viscous time-step limit of integrator.py covers the largest beta). Free-slip walls
-leave out the viscous terms. The wall-gathers-fluid pass computes d rho_k / dt for
-dynamic particles.
+the wall; with it the Poiseuille and Couette validations are stable at the viscous
+time-step limit of integrator.py). Free-slip walls leave out the viscous terms. The
+wall-gathers-fluid pass computes d rho_k / dt for dynamic particles.
 """
 
 import numpy as np
