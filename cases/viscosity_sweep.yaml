@@ -3,13 +3,16 @@
 # (0.008 m, about 400 fluid particles) run to t = 0.25 s; the water viscosity goes from
 # 1e-3 Pa s (water) to 1.0 Pa s (a thick oil), i.e. the Reynolds number
 # Re = rho sqrt(g a) a / mu from about 1e5 down to about 1e2 (a = 0.114 m).
-# Shows: the front arrival time at x = 0.3 m and the front position at t = 0.2 s. At
-#   the low viscosities the front follows Martin & Moyce (arrival near t = 0.15 s); the
-#   most viscous column lags behind.
+# Shows: the front arrival time at x = 0.3 m (arrival_x0_3) and the front position at
+#   t = 0.2 s (front_at_0_2). Up to 0.1 Pa s (Re >= 1e3) the collapse is inertial and
+#   viscosity hardly moves the front (arrival about 0.166 s at this spacing); at 1 Pa s
+#   (Re about 1e2) it arrives about 3 % later and is about 3 % behind at t = 0.2 s.
 # Run: sphcli sweep cases/viscosity_sweep.yaml --workers 2
 #      sphcli postprocess sweep runs/viscosity_sweep --x materials.water.viscosity --y arrival_x0_3
-# Expected runtime: WALL_1 with 1 worker, WALL_2 with 2 workers on a 2-core machine
-#   (numba compile excluded, cached after the first run).
+# Expected runtime (2-core machine shared with other jobs, numba kernels already cached):
+#   about 9 s with --workers 1 and 8 s with --workers 2 (each variant about 2 s of time
+#   loop, 2545 steps of 900 particles); add about a minute the first time, when numba
+#   compiles the kernels.
 # Look at: runs/viscosity_sweep/summary.csv (one row per viscosity), the PNG of the
 #   postprocess command, and any variant on its own (runs/viscosity_sweep/v003 is an
 #   ordinary run directory: sphcli postprocess render runs/viscosity_sweep/v003).

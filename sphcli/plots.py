@@ -69,7 +69,8 @@ def render_frames(run_dir: Path, dim: int, field: str, times: list[float] | None
 def plot_sweep(output: Path, x_param: str | None, y_metric: str | None) -> Path:
     """``<output>/<metric>_vs_<param>.png``: a sweep metric against one parameter.
 
-    One line per combination of the other parameters; a log x axis when the values are
+    One line per combination of the other parameters that vary (``--x`` defaults to the
+    only parameter, or the only one that varies); a log x axis when the values are
     positive and span more than a decade. Only variants that are ``done`` are drawn.
     A wrong folder, parameter or metric is a ``ValueError`` with a readable message.
     """
@@ -86,7 +87,9 @@ def plot_sweep(output: Path, x_param: str | None, y_metric: str | None) -> Path:
     if not params:  # no sweep.json: the columns between variant and the metrics
         fixed = {"variant", "status", "wall_seconds", "message"}
         params = [c for c in columns if c not in fixed]
-    x_param = x_param or (params[0] if len(params) == 1 else None)
+    varying = [p for p in params if len({str(r.get(p)) for r in rows}) > 1]
+    if x_param is None:
+        x_param = params[0] if len(params) == 1 else (varying[0] if len(varying) == 1 else None)
     y_metric = y_metric or (metrics[0] if len(metrics) == 1 else None)
     if x_param not in params:
         raise ValueError(f"--x: give one of the parameters: {', '.join(params)}")
@@ -95,7 +98,7 @@ def plot_sweep(output: Path, x_param: str | None, y_metric: str | None) -> Path:
     done = [r for r in rows if r.get("status") == "done"]
     if any(not isinstance(r[x_param], float) for r in done):
         raise ValueError(f"--x {x_param}: the parameter's values are not numbers")
-    others = [p for p in params if p != x_param]
+    others = [p for p in varying if p != x_param]  # fixed parameters: not a line each
     groups: dict[tuple, list[tuple[float, float]]] = {}
     for r in done:
         groups.setdefault(tuple(r[p] for p in others), []).append((r[x_param], r[y_metric]))

@@ -23,6 +23,7 @@ import logging
 import math
 import os
 import signal
+import threading
 import time
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
@@ -155,8 +156,11 @@ class _Interrupt:
         self._previous = {}
 
     def __enter__(self):
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            self._previous[sig] = signal.signal(sig, self._handle)
+        # handlers can only be set from the main thread (a Dask worker runs tasks in
+        # threads); elsewhere the flag stays unset and the host process handles signals
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._previous[sig] = signal.signal(sig, self._handle)
         return self
 
     def _handle(self, signum, frame):
@@ -338,6 +342,17 @@ class Run:
         return bool(times) and abs(times[-1] - t) <= 1e-12 * max(1.0, abs(t))
 
 
+def _diverged_at_start(files: RunFiles, case: Case, reason: str, quiet: bool) -> int:
+    """The initial state already fails (e.g. its first dt is below ``dt_min``)."""
+    RunRecord(
+        files,
+        {"version": __version__, "case": case.name, "case_hash": case_hash(case), "start": _now()},
+    ).write(status="diverged", exit_reason=reason, end=_now(), steps=0, time=0.0)
+    log.info("diverged: %s", reason)
+    Console(stderr=True).print(f"error: the run diverged: {reason}")
+    return EXIT_DIVERGED
+
+
 def start_run(
     case: Case, run_dir: Path | None = None, quiet: bool = False, end: float | None = None
 ) -> int:
@@ -349,7 +364,10 @@ def start_run(
     try:
         config = build_config(case)
         state = build_state(case, config)
-        sim = Simulation(config, state)
+        try:
+            sim = Simulation(config, state)
+        except Diverged as exc:
+            return _diverged_at_start(files, case, str(exc), quiet)
         files.case_yaml.write_text(_derived_header(case, sim) + dump_case(case))
         record = RunRecord(
             files,

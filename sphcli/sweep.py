@@ -30,6 +30,7 @@ Scripted use::
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import itertools
 import json
@@ -462,29 +463,6 @@ def _set_threads(threads: int | None) -> None:
     numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
 
 
-def _off_main_thread_interrupts() -> None:
-    """Runs in a Dask worker thread: signal handlers can only be set in the main thread.
-
-    The runner's Ctrl-C handling (a flag set by SIGINT/SIGTERM) is replaced by a no-op
-    there; the Dask worker itself handles its signals.
-    """
-    from sphcli import runner
-
-    if getattr(runner._Interrupt, "_sweep_no_signals", False):
-        return
-
-    class _NoSignals(runner._Interrupt):
-        _sweep_no_signals = True
-
-        def __enter__(self):
-            return self
-
-        def __exit__(self, *exc):
-            return None
-
-    runner._Interrupt = _NoSignals
-
-
 def run_variant(
     case_data: dict,
     run_dir: str,
@@ -514,8 +492,6 @@ def run_variant(
         except (ImportError, ValueError):
             threads = None
     with _RUN_LOCK:
-        if threading.current_thread() is not threading.main_thread():
-            _off_main_thread_interrupts()
         _set_threads(threads)
         status, message = _execute(case_data, root, base_dir, source, action)
     wall = time.perf_counter() - wall0
@@ -552,6 +528,8 @@ def _execute(case_data: dict, root: Path, base_dir: str, source: str, action: st
         return "failed", str(exc)
     except Diverged as exc:  # before the time loop (the first dt below dt_min)
         return "diverged", str(exc)
+    except KeyboardInterrupt:  # filling particles or compiling: nothing saved
+        return "failed", "interrupted before the time loop started; --resume re-runs it"
     except Exception as exc:  # a failing variant never stops the sweep
         last = traceback.extract_tb(exc.__traceback__)[-1]
         where = f" ({Path(last.filename).name}:{last.lineno})"
@@ -711,45 +689,69 @@ def _plan(sweep: Sweep, resume: bool) -> tuple[list[_Task], dict[str, dict]]:
     return tasks, known
 
 
+def _interrupted(result: dict) -> bool:
+    return result["status"] == "failed" and result["message"].startswith("interrupted")
+
+
 def _local(tasks: list[_Task], workers: int, report: Callable[[Variant, dict], None]) -> bool:
-    """Run the tasks here; False when interrupted."""
+    """Run the tasks here; False when interrupted (Ctrl-C: the running variants write a
+    checkpoint and stop, the ones not started are left for ``--resume``)."""
     if workers <= 1:
         for task in tasks:
             result = run_variant(**task.kwargs)
             report(task.variant, result)
-            if result["message"].startswith("interrupted"):
+            if _interrupted(result):
                 return False
         return True
-    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures import ProcessPoolExecutor, as_completed, wait
 
     threads = max(1, _cores() // workers)
     ctx = multiprocessing.get_context("spawn")
+    interrupted = False
+    reported: set = set()
+
+    def collect(fut) -> None:
+        nonlocal interrupted
+        if fut in reported or not fut.done() or fut.cancelled():
+            return
+        reported.add(fut)
+        result = _result(fut)
+        report(futures[fut].variant, result)
+        if _interrupted(result) and not interrupted:
+            interrupted = True
+            for other in futures:
+                other.cancel()
+
     with ProcessPoolExecutor(
         max_workers=workers, mp_context=ctx, initializer=_worker_init, initargs=(threads,)
     ) as pool:
         futures = {pool.submit(run_variant, **t.kwargs, threads=threads): t for t in tasks}
         try:
             for fut in as_completed(futures):
-                report(futures[fut].variant, _result(fut))
+                collect(fut)
         except KeyboardInterrupt:
             # the workers got the signal too: their runs write a checkpoint and return
+            interrupted = True
             for fut in futures:
                 fut.cancel()
-            for fut, task in futures.items():
-                if not fut.cancelled():
-                    try:
-                        report(task.variant, _result(fut))
-                    except KeyboardInterrupt:
-                        break
-            return False
-    return True
+            with contextlib.suppress(KeyboardInterrupt):
+                wait(futures)
+    for fut in futures:  # also those already queued to a worker when interrupted
+        collect(fut)
+    return not interrupted
 
 
 def _result(fut) -> dict:
-    try:
+    """A finished future's result; a task that raised (a worker killed, out of memory,
+    Ctrl-C before the run started) becomes a failed row."""
+    exc = fut.exception()
+    if exc is None:
         return fut.result()
-    except Exception as exc:  # a worker that died (killed, out of memory)
-        return {"status": "failed", "message": f"{type(exc).__name__}: {exc}", "wall_seconds": 0.0}
+    if isinstance(exc, KeyboardInterrupt):
+        message = "interrupted before the time loop started; --resume re-runs it"
+    else:
+        message = f"{type(exc).__name__}: {exc}"
+    return {"status": "failed", "message": message, "wall_seconds": 0.0}
 
 
 def _connect(address: str, sweep: Sweep):

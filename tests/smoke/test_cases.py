@@ -4,11 +4,23 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from sphcli.case import load_case
 from sphcli.setup import build_simulation
 
-CASES = sorted((Path(__file__).resolve().parents[2] / "cases").glob("*.yaml"))
+
+def _is_sweep(path: Path) -> bool:
+    """A sweep file (top-level ``base:``), checked in tests/unit/test_sweep.py."""
+    data = yaml.safe_load(path.read_text())
+    return isinstance(data, dict) and "base" in data
+
+
+CASES = [
+    p
+    for p in sorted((Path(__file__).resolve().parents[2] / "cases").glob("*.yaml"))
+    if not _is_sweep(p)
+]
 #: coarser than any example case: a few hundred particles, compiled kernels reused
 COARSEN = 2.5
 STEPS = 20
