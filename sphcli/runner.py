@@ -214,6 +214,8 @@ class Run:
         }
 
     def _output(self, t: float) -> None:
+        if any(p.type == "body" and self.probes.due(p, t) for p in self.case.probes):
+            self.sim.update_wall_forces()
         self.probes.sample(self.sim.state)
         if self.frame_schedule.due(t):
             self.frames.write(self.sim.state)

@@ -120,10 +120,12 @@ def _check_periodic(case: Case, support: float) -> None:
         length = case.domain.max[d] - case.domain.min[d]
         if periodic and length < 3.0 * support:
             raise _case_error(
-                case, "domain.periodic",
+                case,
+                "domain.periodic",
                 f"periodic axis {'xyz'[d]} is {length:g} m long, shorter than three kernel "
                 f"supports ({3.0 * support:g} m at h = {case.particles.h:g} m); enlarge the "
-                "domain or refine the spacing")
+                "domain or refine the spacing",
+            )
 
 
 def build_config(case: Case) -> SolverConfig:
@@ -204,8 +206,11 @@ def build_walls(case: Case, config: SolverConfig) -> ParticleSet:
         except GeometryError as exc:
             raise _case_error(case, f"bodies[{i}]", str(exc)) from exc
         if not len(pts):
-            raise _case_error(case, f"bodies[{i}].shape",
-                              f"wall body {body.name!r} holds no particle at spacing {dx:g} m")
+            raise _case_error(
+                case,
+                f"bodies[{i}].shape",
+                f"wall body {body.name!r} holds no particle at spacing {dx:g} m",
+            )
         sd = shape.signed_distance(pts) if len(pts) else np.zeros(0)
         depth = sd if body.fluid_side == "inside" else -sd
         mat_name = body.material if body.material in case.materials else config.materials.names[0]
@@ -255,9 +260,11 @@ def build_fluid(case: Case, config: SolverConfig, wall: ParticleSet) -> Particle
         bodies = [(j, p[~shape.contains(p)]) for j, p in bodies]
         if not len(pts):
             raise _case_error(
-                case, f"bodies[{i}].shape",
+                case,
+                f"bodies[{i}].shape",
                 f"fluid body {body.name!r} holds no particle at spacing {dx:g} m (the shape is "
-                "smaller than a spacing, or lies behind a wall)")
+                "smaller than a spacing, or lies behind a wall)",
+            )
         bodies.append((i, pts))
     n = sum(len(p) for _, p in bodies)
     fluid = ParticleSet.empty("fluid", dim, n)

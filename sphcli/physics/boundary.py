@@ -147,9 +147,11 @@ def fluid_wall_rates(
     acc,
     grad_c,
     kernel_sum,
+    wall_weight,
 ):
     """Fluid particles gather from wall particles; adds into ``drho`` and ``acc``
-    (and, when ``shifting``, the wall's share of ``grad_c`` and ``kernel_sum``).
+    (and, when ``shifting``, the wall's share of ``grad_c`` and ``kernel_sum``), and
+    stores sum_k W_ak over wall-force particles in ``wall_weight`` (for wall_reaction).
 
     ``method[k]`` is WALL_FORCE or DYNAMIC_PARTICLES (module docstring) and ``slip[k]``
     is 1 for free-slip wall particles, per wall particle so bodies may differ. No-slip
@@ -248,6 +250,7 @@ def fluid_wall_rates(
             grad_c[i, 1] += gcy
             if three:
                 grad_c[i, 2] += gcz
+        wall_weight[i] = wsum
         if wsum > 0.0:
             ax += fx / wsum
             ay += fy / wsum
@@ -257,3 +260,121 @@ def fluid_wall_rates(
         acc[i, 1] += ay
         if three:
             acc[i, 2] += az
+
+
+@njit(parallel=True, fastmath=True, cache=True)
+def wall_reaction(
+    xw,
+    vw,
+    rhow,
+    p_over_rho2_w,
+    massw,
+    slip,
+    method,
+    normal,
+    depth,
+    x,
+    v,
+    rho,
+    p_over_rho2,
+    mass,
+    material,
+    wall_weight,
+    cell_of_w,
+    fcell_start,
+    fcell_order,
+    ncell,
+    period,
+    kernel,
+    h,
+    norm,
+    support,
+    r0,
+    force_d,
+    sound_speed,
+    viscosity,
+    xi,
+    eta2,
+    alpha,
+    force,
+):
+    """Force of the fluid on each wall particle [N]: minus the mass times the pair
+    accelerations that ``fluid_wall_rates`` gives the fluid, gathered by the wall.
+
+    Pair terms: the fluid particle a gets -m_k C_ak grad_a W_ak (pressure for dynamic
+    particles, artificial and no-slip viscosity) and W_ak psi(s_ak) n_k / sum_k W_ak
+    (wall force), so wall particle k feels
+    F_k = sum_a m_a [m_k C_ak grad_a W_ak - W_ak psi(s_ak) n_k / sum_k W_ak].
+    Used for body probes only; tests check sum_k F_k = -sum_a m_a a_a(walls).
+    """
+    n, dim = xw.shape
+    three = dim == 3
+    zlo = -1 if three else 0
+    zhi = 2 if three else 1
+    support2 = support * support
+    s_min = 0.05 * r0
+    for k in prange(n):
+        cx, cy, cz = cell_coords(cell_of_w[k], ncell)
+        nz = normal[k, 2] if three else 0.0
+        mk = massw[k]
+        fx = 0.0
+        fy = 0.0
+        fz = 0.0
+        for oz in range(zlo, zhi):
+            kz, sz, okz = wrap_cell(cz + oz, ncell[2], period[2])
+            if not okz:
+                continue
+            for oy in range(-1, 2):
+                ky, sy, oky = wrap_cell(cy + oy, ncell[1], period[1])
+                if not oky:
+                    continue
+                for ox in range(-1, 2):
+                    kx, sx, okx = wrap_cell(cx + ox, ncell[0], period[0])
+                    if not okx:
+                        continue
+                    c = kx + ncell[0] * (ky + ncell[1] * kz)
+                    for slot in range(fcell_start[c], fcell_start[c + 1]):
+                        i = fcell_order[slot]
+                        # r_ak = x_a - x_k, as seen from the fluid particle
+                        rx = x[i, 0] - xw[k, 0] - sx
+                        ry = x[i, 1] - xw[k, 1] - sy
+                        rz = (x[i, 2] - xw[k, 2] - sz) if three else 0.0
+                        r2 = rx * rx + ry * ry + rz * rz
+                        if r2 >= support2:
+                            continue
+                        w, f = kernel_wf(kernel, np.sqrt(r2) / h, norm, h)
+                        mi = material[i]
+                        rhoi = rho[i]
+                        inv = 1.0 / (r2 + eta2)
+                        ux = v[i, 0] - vw[k, 0]
+                        uy = v[i, 1] - vw[k, 1]
+                        uz = (v[i, 2] - vw[k, 2]) if three else 0.0
+                        ur = ux * rx + uy * ry + uz * rz
+                        dist = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz - depth[k]
+                        coef = 0.0
+                        if method[k] == 1:
+                            rhok = rhow[k]
+                            coef += p_over_rho2[i] + p_over_rho2_w[k]
+                        else:
+                            rhok = rhoi
+                            if dist < r0 and wall_weight[i] > 0.0:
+                                q = r0 / max(dist, s_min)
+                                q4 = q * q * q * q
+                                fr = w * force_d * (q4 * q4 * q4 - q4) / max(dist, s_min)
+                                share = mass[i] * fr / wall_weight[i]
+                                fx -= share * normal[k, 0]
+                                fy -= share * normal[k, 1]
+                                fz -= share * nz
+                        if ur < 0.0:
+                            coef -= alpha * sound_speed[mi] * h * ur * inv * 2.0 / (rhoi + rhok)
+                        if slip[k] == 0:
+                            beta = 1.0 + depth[k] / max(dist, 0.5 * r0)
+                            coef -= xi * 2.0 * viscosity[mi] / (rhoi * rhok) * beta * ur * inv
+                        g = mass[i] * mk * coef * f
+                        fx += g * rx
+                        fy += g * ry
+                        fz += g * rz
+        force[k, 0] = fx
+        force[k, 1] = fy
+        if three:
+            force[k, 2] = fz

@@ -21,7 +21,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sphcli.physics.boundary import DYNAMIC_PARTICLES, fluid_wall_rates, wall_continuity
+from sphcli.physics.boundary import (
+    DYNAMIC_PARTICLES,
+    fluid_wall_rates,
+    wall_continuity,
+    wall_reaction,
+)
 from sphcli.physics.fluid import fluid_fluid_rates, tait_pressure
 from sphcli.physics.shifting import SURFACE_KERNEL_SUM, apply_shifting, shifting_coefficient
 from sphcli.solver import integrator as integ
@@ -35,6 +40,7 @@ FLUID_FIELDS = (
     FieldSpec("acc", vector=True),
     FieldSpec("drho"),
     FieldSpec("p_over_rho2"),
+    FieldSpec("wall_weight"),
 )
 #: fields of the fluid set that only particle shifting needs (allocated when it is on)
 SHIFTING_FIELDS = (
@@ -53,6 +59,7 @@ WALL_FIELDS = (
     FieldSpec("p_over_rho2"),
     FieldSpec("slip", dtype=np.int64),
     FieldSpec("method", dtype=np.int64),
+    FieldSpec("force", vector=True),
 )
 
 
@@ -218,16 +225,36 @@ class Simulation:
                 cfg.norm,
                 cfg.support,
             )
+        self._fluid_wall_pass(
+            fluid["p_over_rho2"],
+            wall["p_over_rho2"],
+            fluid["drho"],
+            fluid["acc"],
+            grad_c,
+            kernel_sum,
+            fluid["wall_weight"],
+            shifting,
+        )
+        self._lap("walls", clock)
+
+    def _fluid_wall_pass(
+        self, p_over_rho2, p_over_rho2_w, drho, acc, grad_c, kernel_sum, wall_weight, shifting
+    ) -> None:
+        """fluid_wall_rates on the current cell lists, into the given arrays."""
+        cfg = self.config
+        fluid = self.state.fluid
+        wall = self.state.wall
+        mats = cfg.materials
         fluid_wall_rates(
             fluid["x"],
             fluid["v"],
             fluid["rho"],
-            fluid["p_over_rho2"],
+            p_over_rho2,
             fluid["material"],
             wall["x"],
             wall["v"],
             wall["rho"],
-            wall["p_over_rho2"],
+            p_over_rho2_w,
             wall["mass"],
             wall["slip"],
             wall["method"],
@@ -237,7 +264,7 @@ class Simulation:
             self.wall_cells.cell_order,
             self.fluid_cells.cell_of,
             self.grid.ncell,
-            period,
+            self.grid.period,
             cfg.kernel,
             cfg.h,
             cfg.norm,
@@ -250,12 +277,94 @@ class Simulation:
             cfg.eta2,
             cfg.alpha,
             shifting,
-            fluid["drho"],
-            fluid["acc"],
+            drho,
+            acc,
             grad_c,
             kernel_sum,
+            wall_weight,
         )
-        self._lap("walls", clock)
+
+    def update_wall_forces(self) -> None:
+        """The fluid's force on every wall particle, ``wall["force"]`` [N], at the
+        current positions and velocities (for body probes).
+
+        Works on scratch arrays: the rates, densities and pressures the next step
+        starts from are left untouched, so output never changes the run.
+        """
+        cfg = self.config
+        fluid = self.state.fluid
+        wall = self.state.wall
+        if not len(wall) or not len(fluid):
+            return
+        mats = cfg.materials
+        if self._walls_moving:
+            apply_wall_motion(wall, cfg.motions, self.state.time, cfg.dim)
+            wrap_periodic(wall["x"], self.grid.lo, self.grid.period)
+        self.fluid_cells.update(fluid["x"])
+        self.wall_cells.update(wall["x"])
+        pressures = []
+        for ps in (fluid, wall):
+            p = np.empty(len(ps))
+            pr = np.empty(len(ps))
+            tait_pressure(
+                ps["rho"],
+                ps["material"],
+                mats.rho0,
+                mats.b_coef,
+                mats.gamma,
+                mats.p_background,
+                p,
+                pr,
+            )
+            pressures.append(pr)
+        pr_f, pr_w = pressures
+        weight = np.zeros(len(fluid))
+        dim = cfg.dim
+        self._fluid_wall_pass(
+            pr_f,
+            pr_w,
+            np.zeros(len(fluid)),
+            np.zeros((len(fluid), dim)),
+            np.zeros((0, dim)),
+            np.zeros(0),
+            weight,
+            False,
+        )
+        wall_reaction(
+            wall["x"],
+            wall["v"],
+            wall["rho"],
+            pr_w,
+            wall["mass"],
+            wall["slip"],
+            wall["method"],
+            wall["normal"],
+            wall["depth"],
+            fluid["x"],
+            fluid["v"],
+            fluid["rho"],
+            pr_f,
+            fluid["mass"],
+            fluid["material"],
+            weight,
+            self.wall_cells.cell_of,
+            self.fluid_cells.cell_start,
+            self.fluid_cells.cell_order,
+            self.grid.ncell,
+            self.grid.period,
+            cfg.kernel,
+            cfg.h,
+            cfg.norm,
+            cfg.support,
+            0.5 * cfg.spacing,
+            cfg.wall_force_d,
+            mats.sound_speed,
+            mats.viscosity,
+            cfg.xi,
+            cfg.eta2,
+            cfg.alpha,
+            wall["force"],
+        )
 
     def _shifting_arrays(self):
         """The shifting outputs of the pair passes; empty placeholders when it is off."""

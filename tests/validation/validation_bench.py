@@ -351,8 +351,12 @@ def run_dam_break(a_over_dx: int = 25) -> Result:
     )
     lost = run.state.counters.get("left_domain", 0)
     res.checks.append(
-        Check("fluid particles behind a wall or out of the domain", float(crossed + lost), 0.0,
-              detail=f"max {crossed} behind the tank walls at a sample time, {lost} left")
+        Check(
+            "fluid particles behind a wall or out of the domain",
+            float(crossed + lost),
+            0.0,
+            detail=f"max {crossed} behind the tank walls at a sample time, {lost} left",
+        )
     )
     res.info["best shift"] = f"{shifts[best]:.3f}"
     res.info["error without shift"] = f"{err0:.3%}"
