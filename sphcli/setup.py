@@ -26,6 +26,7 @@ from sphcli.physics import kernels
 from sphcli.physics.boundary import BOUNDARY_METHODS
 from sphcli.physics.fluid import viscous_xi
 from sphcli.solver.config import MaterialTable, SolverConfig, WallMotion
+from sphcli.solver.inlets import InletSource
 from sphcli.solver.simulation import WALL_FIELDS, Simulation
 from sphcli.solver.state import ParticleSet, SimulationState
 
@@ -128,6 +129,65 @@ def _check_periodic(case: Case, support: float) -> None:
             )
 
 
+def _inlet_sources(case: Case, mats: MaterialTable, support: float) -> list[InletSource]:
+    """The inlets of the case on the lattice of their patches (solver/inlets.py).
+
+    Velocity entries may be expressions; they are evaluated at the patch centre, so an
+    inlet's velocity varies in time but is uniform over its patch.
+    """
+    dim = case.dimensions
+    dx = case.particles.spacing
+    sources = []
+    for i, inlet in enumerate(case.inlets):
+        lo = np.asarray(inlet.shape.min, dtype=float)
+        hi = np.asarray(inlet.shape.max, dtype=float)
+        axis = int(np.nonzero(lo == hi)[0][0])
+        ranges = []
+        for d in range(dim):
+            if d == axis:
+                ranges.append(np.array([lo[d]]))
+            else:
+                k0 = int(np.ceil(lo[d] / dx - 0.5 - 1e-9))
+                k1 = int(np.floor(hi[d] / dx - 0.5 + 1e-9))
+                ranges.append((np.arange(k0, k1 + 1) + 0.5) * dx)
+        grid = np.meshgrid(*ranges, indexing="ij")
+        points = np.stack([g.ravel() for g in grid], axis=1)
+        if not len(points):
+            raise _case_error(
+                case,
+                f"inlets[{i}].shape",
+                f"inlet {inlet.name!r} holds no lattice point at spacing {dx:g} m",
+            )
+        centre = {name: np.array([0.5 * (lo[d] + hi[d])]) for d, name in enumerate("xyz"[:dim])}
+
+        def velocity(t, values=tuple(inlet.velocity), centre=centre):
+            return np.array(
+                [
+                    float(evaluate_value(v, t=np.array([t]), **centre)[0])
+                    if isinstance(v, str)
+                    else float(v)
+                    for v in values
+                ]
+            )
+
+        mat = mats.index(inlet.material)
+        sources.append(
+            InletSource(
+                index=i,
+                body=len(case.bodies) + i,
+                material=mat,
+                rho0=float(mats.rho0[mat]),
+                axis=axis,
+                points=points,
+                velocity=velocity,
+                start=inlet.start,
+                stop=inlet.stop if inlet.stop is not None else float("inf"),
+                buffer=support,
+            )
+        )
+    return sources
+
+
 def build_config(case: Case) -> SolverConfig:
     """The solver's numbers and tables for ``case``."""
     dim = case.dimensions
@@ -167,6 +227,7 @@ def build_config(case: Case) -> SolverConfig:
         gravity_ramp=num.gravity_ramp,
         shifting=num.shifting,
         motions=motions,
+        inlets=_inlet_sources(case, mats, kernels.support_radius(kind, h)),
         body_names=[b.name for b in case.bodies],
     )
 
@@ -186,8 +247,6 @@ def _unsupported(case: Case) -> None:
                 f"bodies[{i}].role",
                 f"role {body.role!r} is not implemented yet; use fluid or wall",
             )
-    if case.inlets:
-        raise _case_error(case, "inlets", "inlets are not implemented yet")
 
 
 def build_walls(case: Case, config: SolverConfig) -> ParticleSet:
@@ -345,7 +404,8 @@ def build_state(case: Case, config: SolverConfig) -> SimulationState:
         _hydrostatic_walls(config, fluid, wall)
     fluid["id"][:] = np.arange(len(fluid))
     wall["id"][:] = len(fluid) + np.arange(len(wall))
-    return SimulationState(case.dimensions, {"fluid": fluid, "wall": wall})
+    counters = {"next_id": len(fluid) + len(wall)}
+    return SimulationState(case.dimensions, {"fluid": fluid, "wall": wall}, counters=counters)
 
 
 def probe_context(case: Case, config: SolverConfig) -> ProbeContext:

@@ -783,7 +783,9 @@ class Case(CaseModel):
     materials: dict[Name, Material] = Field(
         min_length=1, description="material name -> material; `type` selects the model"
     )
-    bodies: list[Body] = Field(min_length=1, description="fluid, solid and wall bodies")
+    bodies: list[Body] = Field(
+        default_factory=list, description="fluid, solid and wall bodies (may be empty with inlets)"
+    )
     inlets: list[Inlet] = Field(default_factory=list, description="inflow surfaces")
     time: TimeControl = Field(description="simulated time and time-step control")
     output: Output = Field(description="frames")

@@ -89,6 +89,7 @@ class SolverConfig:
     gravity_ramp: float = 0.0
     shifting: float = 0.0
     motions: list[WallMotion] = field(default_factory=list)
+    inlets: list = field(default_factory=list)  # solver.inlets.InletSource
     body_names: list[str] = field(default_factory=list)
 
     def gravity_at(self, t: float) -> np.ndarray:

@@ -31,6 +31,7 @@ from sphcli.physics.fluid import fluid_fluid_rates, tait_pressure
 from sphcli.physics.shifting import SURFACE_KERNEL_SUM, apply_shifting, shifting_coefficient
 from sphcli.solver import integrator as integ
 from sphcli.solver.config import SolverConfig
+from sphcli.solver.inlets import emit, impose_buffer_velocity
 from sphcli.solver.motion import apply_wall_motion
 from sphcli.solver.neighbours import CellGrid, CellList, outside_box, wrap_periodic
 from sphcli.solver.state import FieldSpec, SimulationState
@@ -436,6 +437,9 @@ class Simulation:
             self._step_symplectic()
         if cfg.shifting > 0.0:
             self._shift(st.dt)
+        if cfg.inlets:
+            emit(st, cfg.inlets, st.time, st.dt, cfg.spacing)
+            impose_buffer_velocity(st, cfg.inlets, st.time)
         st.step += 1
         st.dt = self._next_dt()
         rates = sum(self.timers[k] for k in ("neighbours", "fluid", "walls")) - rates_before

@@ -296,9 +296,9 @@ BAD_COMMAND_LINES = [
         ["bodies[2].motion.amplitude", "not implemented yet"],
     ),
     (
-        "inlets_not_implemented",
-        ["validate", GOOD_CASE, "--set", "bodies[2].motion.amplitude=0.01"],
-        ["inlets", "not implemented yet"],
+        "motion_expression_not_implemented",
+        ["validate", GOOD_CASE],
+        ["bodies[2].motion.amplitude", "not implemented yet"],
     ),
     ("sweep_missing_file", ["sweep", "no_such_sweep.yaml"], ["sweep file not found"]),
     (

@@ -1,4 +1,4 @@
-# expect: bodies: required key is missing
+# expect: bodies: no fluid: give a body with role fluid, or an inlet
 name: good_case
 description: test fixture
 dimensions: 2
