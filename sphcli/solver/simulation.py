@@ -8,6 +8,8 @@ One step (DESIGN.md):
     neighbours: cell lists of fluid and walls
     rates: EOS, wall pass, fluid-fluid pass, fluid-wall pass
     integrator second half (kick)
+    particle shifting (when numerics.shifting > 0)
+    inlets emit new layers; inlet buffers take the inlet velocity
     dt from the CFL, viscous and force limits
 
 The loop knows nothing of output: ``run`` calls an observer after every step, and the
