@@ -54,6 +54,57 @@ DYNAMIC_PARTICLES = 1
 BOUNDARY_METHODS = {"wall_force": WALL_FORCE, "dynamic_particles": DYNAMIC_PARTICLES}
 
 
+@njit(cache=True, inline="always")
+def fluid_wall_pair(
+    dynamic,
+    no_slip,
+    pr_a,
+    pr_k,
+    rho_a,
+    rho_k,
+    c_a,
+    visc_a,
+    depth_k,
+    dist,
+    ur,
+    inv,
+    w,
+    r0,
+    force_d,
+    alpha,
+    xi,
+    h,
+):
+    """The terms of one fluid-wall pair, shared by ``fluid_wall_rates`` and
+    ``wall_reaction`` so the fluid's accelerations and the wall's reaction stay equal.
+
+    Returns (C, w psi, rho_k'): the fluid particle a gets -m_k C grad_a W_ak, where C
+    holds the pressure (dynamic particles), artificial viscosity and no-slip viscosity,
+    and a wall-force particle adds w psi(s_ak) n_k to the kernel-weighted mean of the
+    module docstring. rho_k' is the wall density the pair uses (its own for dynamic
+    particles, the fluid's for wall-force ones). ``visc_a`` is 2 mu_a.
+    """
+    coef = 0.0
+    wpsi = 0.0
+    if dynamic:
+        rhok = rho_k
+        coef += pr_a + pr_k
+    else:
+        rhok = rho_a
+        if dist < r0:
+            s = max(dist, 0.05 * r0)
+            q = r0 / s
+            q4 = q * q * q * q
+            wpsi = w * force_d * (q4 * q4 * q4 - q4) / s
+    if ur < 0.0:
+        coef -= alpha * c_a * h * ur * inv * 2.0 / (rho_a + rhok)
+    if no_slip:
+        # Morris' extrapolated wall velocity: v_a - v_k = beta (v_a - v_w)
+        beta = 1.0 + depth_k / max(dist, 0.5 * r0)
+        coef -= xi * visc_a / (rho_a * rhok) * beta * ur * inv
+    return coef, wpsi, rhok
+
+
 @njit(parallel=True, fastmath=True, cache=True)
 def wall_continuity(
     xw,
@@ -163,7 +214,6 @@ def fluid_wall_rates(
     zlo = -1 if three else 0
     zhi = 2 if three else 1
     support2 = support * support
-    s_min = 0.05 * r0
     for i in prange(n):
         cx, cy, cz = cell_coords(cell_of[i], ncell)
         mi = material[i]
@@ -213,27 +263,34 @@ def fluid_wall_rates(
                         ur = ux * rx + uy * ry + uz * rz
                         nz = normal[k, 2] if three else 0.0
                         dist = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz - depth[k]
-                        coef = 0.0
-                        if method[k] == 1:
-                            rhok = rhow[k]
+                        dynamic = method[k] == 1
+                        coef, wpsi, rhok = fluid_wall_pair(
+                            dynamic,
+                            slip[k] == 0,
+                            p_over_rho2[i],
+                            p_over_rho2_w[k],
+                            rhoi,
+                            rhow[k],
+                            ci,
+                            visc,
+                            depth[k],
+                            dist,
+                            ur,
+                            inv,
+                            w,
+                            r0,
+                            force_d,
+                            alpha,
+                            xi,
+                            h,
+                        )
+                        if dynamic:
                             dr += mk * ur * f
-                            coef += p_over_rho2[i] + p_over_rho2_w[k]
                         else:
-                            rhok = rhoi
                             wsum += w
-                            if dist < r0:
-                                q = r0 / max(dist, s_min)
-                                q4 = q * q * q * q
-                                fr = w * force_d * (q4 * q4 * q4 - q4) / max(dist, s_min)
-                                fx += fr * normal[k, 0]
-                                fy += fr * normal[k, 1]
-                                fz += fr * nz
-                        if ur < 0.0:
-                            coef -= alpha * ci * h * ur * inv * 2.0 / (rhoi + rhok)
-                        if slip[k] == 0:
-                            # no-slip: Morris' extrapolated wall velocity, v_a - v_k = beta u
-                            beta = 1.0 + depth[k] / max(dist, 0.5 * r0)
-                            coef -= xi * visc / (rhoi * rhok) * beta * ur * inv
+                            fx += wpsi * normal[k, 0]
+                            fy += wpsi * normal[k, 1]
+                            fz += wpsi * nz
                         g = mk * coef * f
                         ax -= g * rx
                         ay -= g * ry
@@ -312,7 +369,6 @@ def wall_reaction(
     zlo = -1 if three else 0
     zhi = 2 if three else 1
     support2 = support * support
-    s_min = 0.05 * r0
     for k in prange(n):
         cx, cy, cz = cell_coords(cell_of_w[k], ncell)
         nz = normal[k, 2] if three else 0.0
@@ -351,25 +407,31 @@ def wall_reaction(
                         uz = (v[i, 2] - vw[k, 2]) if three else 0.0
                         ur = ux * rx + uy * ry + uz * rz
                         dist = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz - depth[k]
-                        coef = 0.0
-                        if method[k] == 1:
-                            rhok = rhow[k]
-                            coef += p_over_rho2[i] + p_over_rho2_w[k]
-                        else:
-                            rhok = rhoi
-                            if dist < r0 and wall_weight[i] > 0.0:
-                                q = r0 / max(dist, s_min)
-                                q4 = q * q * q * q
-                                fr = w * force_d * (q4 * q4 * q4 - q4) / max(dist, s_min)
-                                share = mass[i] * fr / wall_weight[i]
-                                fx -= share * normal[k, 0]
-                                fy -= share * normal[k, 1]
-                                fz -= share * nz
-                        if ur < 0.0:
-                            coef -= alpha * sound_speed[mi] * h * ur * inv * 2.0 / (rhoi + rhok)
-                        if slip[k] == 0:
-                            beta = 1.0 + depth[k] / max(dist, 0.5 * r0)
-                            coef -= xi * 2.0 * viscosity[mi] / (rhoi * rhok) * beta * ur * inv
+                        coef, wpsi, _ = fluid_wall_pair(
+                            method[k] == 1,
+                            slip[k] == 0,
+                            p_over_rho2[i],
+                            p_over_rho2_w[k],
+                            rhoi,
+                            rhow[k],
+                            sound_speed[mi],
+                            2.0 * viscosity[mi],
+                            depth[k],
+                            dist,
+                            ur,
+                            inv,
+                            w,
+                            r0,
+                            force_d,
+                            alpha,
+                            xi,
+                            h,
+                        )
+                        if wpsi != 0.0 and wall_weight[i] > 0.0:
+                            share = mass[i] * wpsi / wall_weight[i]
+                            fx -= share * normal[k, 0]
+                            fy -= share * normal[k, 1]
+                            fz -= share * nz
                         g = mass[i] * mk * coef * f
                         fx += g * rx
                         fy += g * ry

@@ -99,6 +99,17 @@ class Simulation:
         #: wall seconds spent per phase of the step (neighbours, fluid, walls, integrate)
         self.timers: dict[str, float] = defaultdict(float)
         self._walls_moving = bool(config.motions)
+        wall = state.wall
+        #: wall particles never change method, so whether any is dynamic is fixed
+        self._dynamic_walls = bool(len(wall)) and bool(np.any(wall["method"] == DYNAMIC_PARTICLES))
+        dim = config.dim
+        #: placeholders passed to the pair kernels for the shifting outputs when it is off
+        self._no_shifting = (
+            np.zeros((0, dim)),
+            np.zeros(0),
+            np.zeros((0, dim, dim)),
+            np.zeros((0, dim)),
+        )
         self._walls_binned = False
         if state.step == 0 and state.dt == 0.0:
             self.evaluate_rates(state.time)
@@ -199,7 +210,7 @@ class Simulation:
         clock = self._lap("fluid", clock)
         if not len(wall):
             return
-        dynamic = bool(np.any(wall["method"] == DYNAMIC_PARTICLES))
+        dynamic = self._dynamic_walls
         if dynamic:
             tait_pressure(
                 wall["rho"],
@@ -374,8 +385,7 @@ class Simulation:
         fluid = self.state.fluid
         if self.config.shifting > 0.0:
             return fluid["grad_c"], fluid["kernel_sum"], fluid["grad_v"], fluid["grad_rho"]
-        dim = self.config.dim
-        return np.zeros((0, dim)), np.zeros(0), np.zeros((0, dim, dim)), np.zeros((0, dim))
+        return self._no_shifting
 
     def _lap(self, phase: str, since: float) -> float:
         now = _time.perf_counter()
@@ -469,12 +479,9 @@ class Simulation:
 
     def _density_sets(self):
         """The particle sets whose density is integrated: fluid, and dynamic walls."""
-        st = self.state
-        sets = [st.fluid]
-        wall = st.wall
-        if len(wall) and np.any(wall["method"] == DYNAMIC_PARTICLES):
-            sets.append(wall)
-        return sets
+        if self._dynamic_walls:
+            return [self.state.fluid, self.state.wall]
+        return [self.state.fluid]
 
     def _step_symplectic(self) -> None:
         st = self.state
