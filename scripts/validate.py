@@ -38,7 +38,10 @@ BENCHMARKS = {
         lambda: bench.run_hydrostatic(2, spacing=0.02),
         lambda: bench.run_hydrostatic(2),
     ),
-    "hydrostatic_3d": (lambda: bench.run_hydrostatic(3), lambda: bench.run_hydrostatic(3)),
+    "hydrostatic_3d": (
+        lambda: bench.run_hydrostatic(3, spacing=0.025),
+        lambda: bench.run_hydrostatic(3),
+    ),
     "poiseuille": (lambda: bench.run_poiseuille(40), lambda: bench.run_poiseuille(20)),
     "couette": (lambda: bench.run_couette(40), lambda: bench.run_couette(20)),
     "taylor_green": (
@@ -72,6 +75,8 @@ def _plot_hydrostatic(res, ax):
         (line,) = ax.plot(t, p, label=f"{label} (SPH)")
         ax.axhline(ref, color=line.get_color(), ls="--", label=f"{label}: rho0 g d")
         ax.axhspan(ref * 0.98, ref * 1.02, color=line.get_color(), alpha=0.15)
+    ax.axvspan(*res.series["window"], color="0.5", alpha=0.15, label="settled window (mean)")
+    ax.legend(fontsize=7)
     ax.set_xlabel("t")
     ax.set_ylabel("pressure [Pa]")
 

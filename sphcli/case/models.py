@@ -169,7 +169,11 @@ class Particles(CaseModel):
 
     spacing: PositiveFloat = Field(description="initial particle spacing dx [m]")
     smoothing_ratio: PositiveFloat = Field(
-        default=1.3, description="h / dx: smoothing length in units of the spacing [-]"
+        default=1.3,
+        description="h / dx: smoothing length in units of the spacing [-]; with"
+        " wendland_c2, 1.3 makes the gradient of a linear field read 2.6 % low on a lattice"
+        " (2.1 % in 3D), so water at rest carries that much extra pressure at depth;"
+        " 1.5 keeps it within 0.3 %",
     )
     kernel: Literal["wendland_c2", "cubic_spline", "quintic_spline"] = Field(
         default="wendland_c2",

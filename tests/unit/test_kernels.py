@@ -47,19 +47,36 @@ def test_zero_beyond_support(kind):
     assert K.kernel_values(kind, np.array([q, q + 1.0]), h, 2).tolist() == [0.0, 0.0]
 
 
+def _lattice_moments(kind, dim, ratio):
+    """(sum_b V grad_a W_ab, -sum_b V (x_ab)_x (grad_a W_ab)_x) for particle a at the
+    origin of a square lattice of unit spacing, h = ratio. The first is 0 by symmetry;
+    the second, M, is 1 for an exact gradient: a linear field f = G x reads M G."""
+    norm = K.normalisation(kind, dim, ratio)
+    n = 6
+    g = np.arange(-n, n + 1, dtype=float)
+    pts = np.stack(np.meshgrid(*([g] * dim), indexing="ij"), axis=-1).reshape(-1, dim)
+    pts = pts[np.any(pts != 0.0, axis=1)]
+    r = np.linalg.norm(pts, axis=1)
+    f = np.array([K.kernel_wf(kind, ri / ratio, norm, ratio)[1] for ri in r])
+    grad = (-pts * f[:, None]).sum(axis=0)  # r_ab = -pts for a at the origin
+    return grad, -(pts[:, 0] ** 2 * f).sum()
+
+
 @pytest.mark.parametrize("kind", KINDS)
 def test_lattice_gradient_sums_to_zero_and_second_moment(kind):
     """On a full lattice sum_b V grad W = 0 and -sum_b V x_ab (grad W)_x ~ 1."""
-    dx, h = 1.0, 1.3
-    norm = K.normalisation(kind, 2, h)
-    n = 6
-    g = np.arange(-n, n + 1) * dx
-    X, Y = np.meshgrid(g, g, indexing="ij")
-    pts = np.stack([X.ravel(), Y.ravel()], axis=1)
-    pts = pts[np.any(pts != 0.0, axis=1)]
-    r = np.linalg.norm(pts, axis=1)
-    f = np.array([K.kernel_wf(kind, ri / h, norm, h)[1] for ri in r])
-    grad = (-pts * f[:, None]).sum(axis=0) * dx * dx  # r_ab = -pts for a at the origin
+    grad, second = _lattice_moments(kind, 2, 1.3)
     assert np.allclose(grad, 0.0, atol=1e-12)
-    second = (pts[:, 0] ** 2 * f).sum() * dx * dx
-    assert -second == pytest.approx(1.0, rel=0.03)
+    assert second == pytest.approx(1.0, rel=0.03)
+
+
+@pytest.mark.parametrize(
+    ("dim", "ratio", "moment", "tol"),
+    [(2, 1.3, 0.9739, 1e-4), (3, 1.3, 0.9789, 1e-4), (2, 1.5, 1.0, 0.003), (3, 1.5, 1.0, 0.003)],
+)
+def test_wendland_gradient_moment_against_smoothing_ratio(dim, ratio, moment, tol):
+    """Why the hydrostatic validation runs at h = 1.5 dx: with Wendland C2 at 1.3 dx the
+    lattice gradient reads 2.6 % (2D) and 2.1 % (3D) low, so a column at rest carries a
+    pressure gradient rho g / M, that much steeper; at 1.5 dx M is within 0.3 % of 1."""
+    _, second = _lattice_moments(K.WENDLAND_C2, dim, ratio)
+    assert second == pytest.approx(moment, abs=tol)

@@ -124,16 +124,23 @@ class Runner:
 # ---------------------------------------------------------------------------- hydrostatic
 
 HYDRO_TOL = 0.02  # |p - rho g d| / (rho g d) at each depth
+HYDRO_SAMPLE = 0.02  # probe sampling interval [time units]
+HYDRO_WINDOW = 1.0  # the settled window at the end of the run, over which p is averaged
 
 
-def run_hydrostatic(dim: int = 2, spacing: float | None = None, end: float = 2.0) -> Result:
+def run_hydrostatic(dim: int = 2, spacing: float | None = None) -> Result:
     """Hydrostatic tank: p at two depths within 2 % of rho0 g d after settling; mass
-    conserved; no particle outside the tank."""
+    conserved; no particle outside the tank.
+
+    "After settling" is the last ``HYDRO_WINDOW`` of the run (the case's ``time.end``),
+    after the gravity ramp: the column still rings acoustically (period about
+    4 H / c0 = 0.38), so the measured pressure is the mean of the probe over that window,
+    sampled every ``HYDRO_SAMPLE``; the detail gives the scatter and the last sample.
+    """
     name = f"hydrostatic_{dim}d"
-    overrides = [f"time.end={end}"]
-    if spacing is not None:
-        overrides.append(f"particles.spacing={spacing}")
+    overrides = [] if spacing is None else [f"particles.spacing={spacing}"]
     case = load("hydrostatic", name, overrides)
+    end = case.time.end
     clock = time.perf_counter()
     run = Runner(case)
     fluid_box = next(b for b in case.bodies if b.role == "fluid").shape
@@ -143,29 +150,36 @@ def run_hydrostatic(dim: int = 2, spacing: float | None = None, end: float = 2.0
     rho0 = case.materials["water"].density
     c0 = case.materials["water"].resolved_sound_speed()
     times, p_mid, p_low, vmax = [], [], [], []
-    t = 0.0
-    while t < end - 1e-12:
-        t = min(t + 0.05, end)
-        run.run_to(t)
-        times.append(t)
+    for t in np.arange(1, round(end / HYDRO_SAMPLE) + 1) * HYDRO_SAMPLE:
+        run.run_to(float(t))
+        times.append(float(t))
         p_mid.append(run.probe("p_mid")[0])
         p_low.append(run.probe("p_low")[0])
         vmax.append(float(np.linalg.norm(run.state.fluid["v"], axis=1).max()))
     runtime = time.perf_counter() - clock
-    res = Result(name, f"dx = {case.particles.spacing:g}", runtime=runtime)
-    for label, pos, series in (("p_mid", "p_mid", p_mid), ("p_low", "p_low", p_low)):
-        z = run.probes[pos].position[-1]
+    times = np.array(times)
+    settled = times > end - HYDRO_WINDOW + 1e-9
+    res = Result(
+        name,
+        f"dx = {case.particles.spacing:g}, h = {case.particles.h / case.particles.spacing:g} dx",
+        runtime=runtime,
+    )
+    res.info["settled window"] = f"t in ({end - HYDRO_WINDOW:g}, {end:g}], {settled.sum()} samples"
+    for label, series in (("p_mid", np.array(p_mid)), ("p_low", np.array(p_low))):
+        z = run.probes[label].position[-1]
         ref = rho0 * g * (H - z)
-        err = abs(series[-1] - ref) / ref
+        mean = float(series[settled].mean())
         res.checks.append(
             Check(
-                f"{label} (depth {H - z:.3g}) at t = {end:g}",
-                err,
+                f"{label} (depth {H - z:.3g}), mean over the settled window",
+                abs(mean - ref) / ref,
                 HYDRO_TOL,
-                detail=f"p = {series[-1]:.5g} Pa, rho0 g d = {ref:.5g} Pa",
+                detail=f"p = {mean:.5g} Pa (scatter {series[settled].std():.3g} Pa, "
+                f"last {series[-1]:.5g} Pa), rho0 g d = {ref:.5g} Pa",
             )
         )
-        res.series[label] = (np.array(times), np.array(series), ref)
+        res.series[label] = (times, series, ref)
+    res.series["window"] = (end - HYDRO_WINDOW, end)
     fluid = run.state.fluid
     mass = float(fluid["mass"].sum())
     res.checks.append(

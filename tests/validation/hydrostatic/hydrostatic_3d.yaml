@@ -1,9 +1,19 @@
 # Hydrostatic tank, 3D: water at rest in a box tank under gravity.
 # Reproduces: p(z) = rho0 g (H - z) (VALIDATION.md section 3); the 2D Adami et al. (2012)
 #   set-up made 3D and coarse: tank 1.0 x 0.5 x 1.0, depth H = 0.9, g = 1, rho0 = 1000,
-#   c0 = 10 sqrt(g H), gravity ramped in over 1.0, measured at t = 2.0.
-# Resolution: spacing 0.05 (20 x 10 x 18 fluid particles).
-# Expected runtime: under a minute on 2 cores.
+#   c0 = 10 sqrt(g H), gravity ramped in over 1.0, run to t = 3.0; the pressure is the
+#   probe's mean over t in (2, 3], since the column still rings acoustically (period
+#   about 4 H / c0 = 0.38) after the ramp.
+# Smoothing length h = 1.5 dx, not the usual 1.3: on a square lattice the Wendland C2
+#   gradient reads a linear field at M = 0.974 of its slope at 1.3 dx (2D; 0.979 in 3D)
+#   and within 0.3 % of it at 1.5 dx (tests/unit/test_kernels.py). A column at rest
+#   balances gravity with the discrete gradient, so its pressure gradient is rho g / M:
+#   at 1.3 dx and dx = 0.02 the probes read +1.7 % and +2.4 % at t = 2, and the square
+#   lattice also drifts into slow sliding motion there (rms speed 0.3 % of sqrt(g H)
+#   over t in (1, 2], 0.7 % over (2, 3]); at 1.5 dx it is 0.07 % and 0.15 %.
+# Resolution: spacing 0.05 (20 x 10 x 18 fluid particles, default suite), 0.025
+#   (40 x 20 x 36, validate.py).
+# Expected runtime: about 20 s (0.05), 5 minutes (0.025) on 2 cores.
 # Look at: the point probes p_mid (depth 0.45) and p_low (depth 0.75).
 name: hydrostatic_3d
 description: Hydrostatic tank, 3D
@@ -13,7 +23,7 @@ domain:
   max: [1.2, 0.7, 1.2]
 particles:
   spacing: 0.05
-  smoothing_ratio: 1.3
+  smoothing_ratio: 1.5     # see the header
   kernel: wendland_c2
 gravity: [0.0, 0.0, -1.0]
 materials:
@@ -32,7 +42,7 @@ bodies:
     shape: {type: box, min: [0.0, 0.0, 0.0], max: [1.0, 0.5, 1.0]}
     open_faces: ["+z"]
 time:
-  end: 2.0
+  end: 3.0
   cfl: 0.25
 output:
   interval: 0.1

@@ -1,6 +1,8 @@
 """Hydrostatic tank, 2D and 3D (VALIDATION.md section 3): after gravity is ramped in over
-1.0 and the tank has settled to t = 2.0, the point-probe pressure at depths 0.45 and 0.75
-is within 2 % of rho0 g d; mass is conserved to round-off; no particle leaves the tank."""
+1.0, the point-probe pressure at depths 0.45 and 0.75, averaged over the settled window
+t in (2, 3], is within 2 % of rho0 g d; mass is conserved to round-off; no particle leaves
+the tank. The fine runs (2D dx = 0.02, 45 layers; 3D dx = 0.025, 36 layers) are the full
+resolution."""
 
 import pytest
 from validation_bench import assert_checks, run_hydrostatic
@@ -26,14 +28,8 @@ def test_no_particle_outside_tank(result):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=True,
-    reason="known gap: at dx = 0.02 the point probes read +1.7 % (depth 0.45) and +2.4 % "
-    "(depth 0.75) against rho g d at t = 2, tolerance 2 %, and stay so through t = 4; the "
-    "particles in a band around each probe average +0.3 % and +1.1 %, so most of the "
-    "excess is the single-point Shepard estimate (see the session 2 note)",
-)
-def test_hydrostatic_2d_fine():
-    res = run_hydrostatic(dim=2, spacing=0.02)
+@pytest.mark.parametrize(("dim", "spacing"), [(2, 0.02), (3, 0.025)], ids=["2d", "3d"])
+def test_hydrostatic_fine(dim, spacing):
+    res = run_hydrostatic(dim=dim, spacing=spacing)
     print(res.summary())
     assert_checks(res)
