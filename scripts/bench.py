@@ -437,9 +437,16 @@ class InProcessYardstick:
     def __init__(self, dim: int, particles: int):
         import numpy as np
 
-        spec = importlib.util.spec_from_file_location("yardstick", YARDSTICK)
-        ys = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(ys)
+        # Registered in sys.modules before it runs: numba's on-disk cache (shared with
+        # the subprocess runs, in /work/shared/tools/__pycache__) records the module of
+        # each function, and one it cannot import again ("<dynamic>", for a module
+        # missing from sys.modules) makes every later process fail to load the cache.
+        ys = sys.modules.get("yardstick")
+        if ys is None:
+            spec = importlib.util.spec_from_file_location("yardstick", YARDSTICK)
+            ys = importlib.util.module_from_spec(spec)
+            sys.modules["yardstick"] = ys
+            spec.loader.exec_module(ys)
         self.ys = ys
         side = max(4, round(particles ** (1.0 / dim)))
         dx = 1.0 / side
