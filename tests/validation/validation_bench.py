@@ -149,15 +149,14 @@ def run_hydrostatic(dim: int = 2, spacing: float | None = None) -> Result:
     g = abs(case.gravity[-1])
     rho0 = case.materials["water"].density
     c0 = case.materials["water"].resolved_sound_speed()
-    times, p_mid, p_low, vmax = [], [], [], []
-    for t in np.arange(1, round(end / HYDRO_SAMPLE) + 1) * HYDRO_SAMPLE:
+    times = np.arange(1, round(end / HYDRO_SAMPLE) + 1) * HYDRO_SAMPLE
+    p_mid, p_low, vmax = [], [], []
+    for t in times:
         run.run_to(float(t))
-        times.append(float(t))
         p_mid.append(run.probe("p_mid")[0])
         p_low.append(run.probe("p_low")[0])
         vmax.append(float(np.linalg.norm(run.state.fluid["v"], axis=1).max()))
     runtime = time.perf_counter() - clock
-    times = np.array(times)
     settled = times > end - HYDRO_WINDOW + 1e-9
     res = Result(
         name,
@@ -198,7 +197,7 @@ def run_hydrostatic(dim: int = 2, spacing: float | None = None) -> Result:
     res.info["max |v| / sqrt(g H) at end"] = f"{vmax[-1] / math.sqrt(g * H):.3g}"
     res.info["rho range at end"] = f"{fluid['rho'].min():.2f} .. {fluid['rho'].max():.2f}"
     res.info["c0"] = c0
-    res.series["vmax"] = (np.array(times), np.array(vmax))
+    res.series["vmax"] = (times, np.array(vmax))
     return res
 
 
