@@ -26,6 +26,7 @@ from typing import Annotated, Any, Union, get_args, get_origin
 import yaml
 from pydantic import BaseModel, ValidationError
 
+from sphcli.case.materials import TableViscosity, TemperatureTable
 from sphcli.case.models import (
     Case,
     DifferenceShape,
@@ -250,28 +251,30 @@ def _unwrap(tp: Any) -> Any:
 
 
 def _union_models(tp: Any) -> list[type[BaseModel]]:
+    """The models of a type, unions flattened (a number-or-law is its laws)."""
     origin = get_origin(tp)
     if origin in (Union, UnionType):
-        return [
-            m
-            for m in (_unwrap(a) for a in get_args(tp))
-            if isinstance(m, type) and issubclass(m, BaseModel)
-        ]
+        return [m for a in get_args(tp) for m in _union_models(_unwrap(a))]
     if isinstance(tp, type) and issubclass(tp, BaseModel):
         return [tp]
     return []
 
 
+#: keys that select a union's member (``law``: viscosity laws)
+_DISCRIMINATORS = ("type", "law")
+
+
 def _model_for(tp: Any, data: Any) -> type[BaseModel] | None:
-    """The model a mapping is validated as (a union picks its member by ``type``)."""
+    """The model a mapping is validated as (a union picks its member by ``type``/``law``)."""
     models = _union_models(_unwrap(tp))
     if len(models) == 1:
         return models[0]
     if models and isinstance(data, dict):
         for model in models:
-            field = model.model_fields.get("type")
-            if field is not None and data.get("type") in get_args(field.annotation):
-                return model
+            for key in _DISCRIMINATORS:
+                field = model.model_fields.get(key)
+                if field is not None and data.get(key) in get_args(field.annotation):
+                    return model
     return None
 
 
@@ -422,11 +425,12 @@ def _message(err: dict) -> str:
     if kind == "list_type":
         return f"expected a list, got {_given_type(value)}"
     if kind == "union_tag_not_found":
-        return "missing key 'type' (it selects the kind)"
+        return f"missing key {_discriminator(ctx)!r} (it selects the kind)"
     if kind == "union_tag_invalid":
         tags = re.findall(r"'([^']*)'", str(ctx.get("expected_tags", "")))
         hint = _close(str(ctx.get("tag")), tags)
-        return f"unknown type {ctx.get('tag')!r}; expected one of {', '.join(tags)}{hint}"
+        key = _discriminator(ctx)
+        return f"unknown {key} {ctx.get('tag')!r}; expected one of {', '.join(tags)}{hint}"
     if kind == "literal_error":
         options = re.findall(r"'([^']*)'|(-?\d+)", str(ctx.get("expected", "")))
         choices = [a or b for a, b in options]
@@ -452,6 +456,11 @@ def _message(err: dict) -> str:
     if kind in _GIVEN and "given:" not in msg:
         msg += f" (given: {_given(value)})"
     return msg
+
+
+def _discriminator(ctx: dict) -> str:
+    """The key a union error was selecting on (``type``, or ``law`` for viscosity laws)."""
+    return str(ctx.get("discriminator") or "'type'").strip("'\"")
 
 
 def _given_type(value: Any) -> str:
@@ -556,6 +565,16 @@ def iter_files(case: Case) -> Iterator[tuple[Loc, str]]:
     for i, inlet in enumerate(case.inlets):
         if isinstance(inlet.velocity, VelocityTable):
             yield ("inlets", i, "velocity", "file"), inlet.velocity.file
+    for name, mat in case.materials.items():
+        loc = ("materials", name)
+        if isinstance(mat.viscosity, TableViscosity):
+            yield loc + ("viscosity", "file"), mat.viscosity.file
+        thermal = getattr(mat, "thermal", None)
+        if thermal is not None and isinstance(thermal.specific_heat, TemperatureTable):
+            yield loc + ("thermal", "specific_heat", "file"), thermal.specific_heat.file
+        phase = getattr(mat, "phase_change", None)
+        if phase is not None and isinstance(phase.solid_fraction, TemperatureTable):
+            yield loc + ("phase_change", "solid_fraction", "file"), phase.solid_fraction.file
 
 
 def case_from_dict(

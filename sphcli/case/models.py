@@ -5,6 +5,10 @@ mean" hint), every field says what it means and its unit, and discriminated unio
 ``type`` select shapes, materials, motions and probes. Checks that need the whole case
 (vector lengths against ``dimensions``, names that must exist or be unique) run in
 ``Case``'s model validator; their errors carry the key path of the offending entry.
+The base model and field types are in ``base.py``, the material models (fluid,
+equation of state, viscosity laws, thermal properties, phase change) in
+``materials.py``, the walls' thermal conditions and the whole-case checks of heat in
+``heat.py``.
 
 After validation a few defaults that depend on ``dimensions`` or ``name`` are filled
 in, so downstream code never sees ``None`` for them: ``gravity`` (zeros),
@@ -17,25 +21,30 @@ in, so downstream code never sees ``None`` for them: ``gravity`` (zeros),
 
 from __future__ import annotations
 
-import difflib
 import json
-import math
-import re
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import (
-    BaseModel,
-    ConfigDict,
-    Field,
-    PlainValidator,
-    PrivateAttr,
-    WithJsonSchema,
-    model_validator,
-)
+from pydantic import Field, PrivateAttr, ValidationInfo, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
-from sphcli.case.expressions import ALL_VARIABLES, Expression
+from sphcli.case.base import (
+    CaseModel,
+    FiniteFloat,
+    Loc,
+    Name,
+    NonNegativeFloat,
+    PositiveFloat,
+    SpaceTimeValue,
+    TimeValue,
+    Vector,
+    did_you_mean,
+)
+from sphcli.case.heat import THERMAL_FIELDS, WallThermal, heat_checks
+
+# the material models live in materials.py (re-exported here for existing imports)
+from sphcli.case.materials import FluidMaterial
+from sphcli.case.materials import TaitEOS as TaitEOS
 
 SCHEMA_PATH = Path(__file__).resolve().parents[2] / "schemas" / "case.schema.json"
 
@@ -43,104 +52,6 @@ KERNELS = ("wendland_c2", "cubic_spline", "quintic_spline")
 #: kernel support radius in units of h
 KERNEL_SUPPORT = {"wendland_c2": 2.0, "cubic_spline": 2.0, "quintic_spline": 3.0}
 AXES = ("x", "y", "z")
-
-Loc = tuple[str | int, ...]
-
-# ---------------------------------------------------------------------------- types
-
-_NAME_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_\-]*$")
-
-
-def _check_name(value: Any) -> str:
-    if not isinstance(value, str):
-        raise ValueError(f"expected a name (a string), got {type(value).__name__}")
-    if not _NAME_RE.match(value) or len(value) > 64:
-        raise ValueError(
-            f"{value!r} is not a valid name: use letters, digits, '_' and '-', starting"
-            " with a letter or '_' (at most 64 characters)"
-        )
-    return value
-
-
-Name = Annotated[
-    str,
-    PlainValidator(_check_name),
-    WithJsonSchema({"type": "string", "pattern": _NAME_RE.pattern, "maxLength": 64}),
-]
-
-FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
-PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
-NonNegativeFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
-Vector = list[FiniteFloat]
-
-
-def _value_type(variables: tuple[str, ...]) -> Any:
-    """A number, or an expression string in ``variables`` (checked at load time)."""
-
-    def validate(value: Any) -> float | str:
-        if isinstance(value, bool):
-            raise ValueError(f"expected a number or an expression string, got {value!r}")
-        if isinstance(value, int | float):
-            if not math.isfinite(value):
-                raise ValueError(f"must be a finite number (given: {value!r})")
-            return float(value)
-        if isinstance(value, str):
-            text = value.strip()
-            try:
-                number = float(text)
-            except ValueError:
-                Expression(text, allowed=variables)  # ExpressionError is a ValueError
-                return text
-            if not math.isfinite(number):
-                raise ValueError(f"must be a finite number (given: {value!r})")
-            return number
-        raise ValueError(
-            f"expected a number or an expression string in {', '.join(variables)},"
-            f" got {type(value).__name__}"
-        )
-
-    schema = {
-        "anyOf": [
-            {"type": "number"},
-            {"type": "string", "description": f"expression in {', '.join(variables)}"},
-        ]
-    }
-    return Annotated[float | str, PlainValidator(validate), WithJsonSchema(schema)]
-
-
-#: a number or an expression in x, y, z, t (per particle, per time)
-SpaceTimeValue = _value_type(ALL_VARIABLES)
-#: a number or an expression in t (time only: motions)
-TimeValue = _value_type(("t",))
-
-
-def _did_you_mean(word: str, choices: list[str]) -> str:
-    close = difflib.get_close_matches(word, choices, n=1, cutoff=0.6)
-    return f" (did you mean {close[0]!r}?)" if close else ""
-
-
-class CaseModel(BaseModel):
-    """Base of every case model: unknown keys are errors with a "did you mean" hint."""
-
-    model_config = ConfigDict(extra="forbid")
-
-    @model_validator(mode="before")
-    @classmethod
-    def _refuse_unknown_keys(cls, data: Any) -> Any:
-        if isinstance(data, dict):
-            allowed = list(cls.model_fields)
-            unknown = [str(k) for k in data if k not in cls.model_fields]
-            if unknown:
-                issues = []
-                for key in unknown:
-                    hint = _did_you_mean(key, allowed)
-                    if not hint:
-                        hint = f" (allowed: {', '.join(allowed)})"
-                    issues.append((key, f"unknown key {key!r}{hint}"))
-                raise PydanticCustomError(
-                    "unknown_key", "{message}", {"message": issues[0][1], "keys": issues}
-                )
-        return data
 
 
 def _vector(errors: list, loc: Loc, value: list | None, n: int, dim: int | None = None) -> None:
@@ -200,48 +111,7 @@ class Particles(CaseModel):
 
 # ---------------------------------------------------------------------------- materials
 
-
-class TaitEOS(CaseModel):
-    """Tait equation of state P = rho0 c_s^2 / gamma ((rho/rho0)^gamma - 1) + P_b."""
-
-    gamma: PositiveFloat = Field(default=7.0, description="Tait exponent gamma [-]")
-    background_pressure: FiniteFloat = Field(
-        default=0.0, description="background pressure P_b added to the Tait pressure [Pa]"
-    )
-
-
-class FluidMaterial(CaseModel):
-    """A weakly compressible Newtonian fluid."""
-
-    type: Literal["fluid"] = Field(default="fluid", description="material model: fluid")
-    density: PositiveFloat = Field(description="rest density rho0 [kg/m^3]")
-    viscosity: NonNegativeFloat = Field(description="dynamic viscosity mu [Pa s]")
-    sound_speed: PositiveFloat | None = Field(
-        default=None,
-        description="artificial speed of sound c_s [m/s]; give this or reference_velocity",
-    )
-    reference_velocity: PositiveFloat | None = Field(
-        default=None,
-        description="largest expected flow speed V [m/s]; c_s = 10 V (density variation"
-        " about 1%); give this or sound_speed",
-    )
-    eos: TaitEOS = Field(default_factory=TaitEOS, description="equation of state")
-
-    @model_validator(mode="after")
-    def _one_speed(self) -> FluidMaterial:
-        if (self.sound_speed is None) == (self.reference_velocity is None):
-            raise ValueError("give exactly one of sound_speed and reference_velocity")
-        return self
-
-    def resolved_sound_speed(self) -> float:
-        """c_s [m/s]: ``sound_speed``, or 10 x ``reference_velocity``."""
-        if self.sound_speed is not None:
-            return self.sound_speed
-        assert self.reference_velocity is not None
-        return 10.0 * self.reference_velocity
-
-
-# later material models (solid, bingham, ...) join this union
+# later material models (solid, grain, ...) join this union
 Material = Annotated[Union[FluidMaterial], Field(discriminator="type")]  # noqa: UP007
 
 # ---------------------------------------------------------------------------- shapes
@@ -476,6 +346,18 @@ class Initial(CaseModel):
         " is set from the inverse equation of state so that P(rho) equals it; default: the"
         " background pressure (rho = rho0); not together with hydrostatic",
     )
+    temperature: SpaceTimeValue | None = Field(
+        default=None,
+        description="initial temperature [K], a number or an expression in x, y, z;"
+        " required (and only allowed) when the body's material has thermal",
+    )
+
+    @field_validator("temperature")
+    @classmethod
+    def _positive_temperature(cls, value: float | str | None) -> float | str | None:
+        if isinstance(value, float) and not value > 0.0:
+            raise ValueError(f"must be greater than 0 K (given: {value:g})")
+        return value
 
     @model_validator(mode="after")
     def _one_pressure(self) -> Initial:
@@ -525,6 +407,20 @@ class Body(CaseModel):
     motion: Motion | None = Field(
         default=None, description="prescribed motion (wall or rigid bodies)"
     )
+    thermal: WallThermal | None = Field(
+        default=None,
+        description="thermal condition of a wall (heat on): held {temperature},"
+        " {adiabatic: true} (the default), {heat_transfer_coefficient, temperature}, or a"
+        " conducting die {conductivity, specific_heat, density, initial_temperature, depth}",
+    )
+
+    @field_validator("thermal")
+    @classmethod
+    def _wall_only(cls, value: Any, info: ValidationInfo) -> Any:
+        role = info.data.get("role")
+        if value is not None and role is not None and role != "wall":
+            raise ValueError(f"thermal is only allowed on wall bodies (this one is a {role} body)")
+        return value
 
     @model_validator(mode="after")
     def _role_rules(self) -> Body:
@@ -586,6 +482,11 @@ class Inlet(CaseModel):
     start: NonNegativeFloat = Field(default=0.0, description="time inflow starts [s]")
     stop: NonNegativeFloat | None = Field(
         default=None, description="time inflow stops [s]; default never"
+    )
+    temperature: PositiveFloat | None = Field(
+        default=None,
+        description="temperature of the entering fluid [K]; required (and only allowed) when"
+        " the material has thermal",
     )
 
     @model_validator(mode="after")
@@ -657,7 +558,12 @@ class TimeControl(CaseModel):
         return self
 
 
-FIELDS = ("velocity", "pressure", "density", "material", "mass", "body", "id")
+#: per-particle fields of heat and rheology: frame fields and point-probe fields
+PHYSICS_FIELDS = (*THERMAL_FIELDS, "viscosity", "shear_rate")
+#: frame fields (``output.fields``)
+FIELDS = ("velocity", "pressure", "density", "material", "mass", "body", "id", *PHYSICS_FIELDS)
+#: point-probe fields (SPH-interpolated)
+PROBE_FIELDS = ("pressure", "density", "velocity", *PHYSICS_FIELDS)
 
 
 class Output(CaseModel):
@@ -668,12 +574,12 @@ class Output(CaseModel):
         description="run directory, relative to the working directory; default runs/<name>",
     )
     interval: PositiveFloat = Field(description="simulated time between frames [s]")
-    fields: list[Literal["velocity", "pressure", "density", "material", "mass", "body", "id"]] = (
-        Field(
-            default_factory=lambda: ["velocity", "pressure", "density", "material"],
-            min_length=1,
-            description="particle fields saved in each frame",
-        )
+    fields: list[Literal[FIELDS]] = Field(
+        default_factory=lambda: ["velocity", "pressure", "density", "material"],
+        min_length=1,
+        description="particle fields saved in each frame; temperature [K], enthalpy [J/kg]"
+        " and solid_fraction [-] need heat (a material with thermal), viscosity [Pa s] and"
+        " shear_rate [1/s] are always there",
     )
     format: Literal["vtu"] = Field(default="vtu", description="frame format (VTU + PVD)")
 
@@ -741,10 +647,11 @@ class PointProbe(_ProbeBase):
 
     type: Literal["point"] = Field(default="point", description="probe: point")
     position: Vector = Field(description="sample point [m]")
-    fields: list[Literal["pressure", "density", "velocity"]] = Field(
+    fields: list[Literal[PROBE_FIELDS]] = Field(
         default_factory=lambda: ["velocity", "pressure", "density"],
         min_length=1,
-        description="fields sampled",
+        description="fields sampled; temperature, enthalpy and solid_fraction need heat"
+        " (a material with thermal)",
     )
 
 
@@ -950,7 +857,7 @@ class Case(CaseModel):
                     (
                         loc,
                         f"no material named {name!r} in materials"
-                        f"{_did_you_mean(name, material_names)}"
+                        f"{did_you_mean(name, material_names)}"
                         f" (defined: {', '.join(material_names)})",
                     )
                 )
@@ -1020,7 +927,7 @@ class Case(CaseModel):
                     errors.append(
                         (
                             loc + ("body",),
-                            f"no body named {probe.body!r}{_did_you_mean(probe.body, body_names)}"
+                            f"no body named {probe.body!r}{did_you_mean(probe.body, body_names)}"
                             f" (defined: {', '.join(body_names)})",
                         )
                     )
@@ -1030,6 +937,7 @@ class Case(CaseModel):
         if self.output.directory is None:
             self.output.directory = f"runs/{self.name}"
 
+        errors.extend(heat_checks(self))
         if errors:
             raise PydanticCustomError(
                 "case_check", "{message}", {"message": errors[0][1], "errors": errors}

@@ -106,6 +106,8 @@ def _paths(node, prefix=()):
 
 
 ALL_PATHS = [p for p in _paths(GOOD) if p]
+THERMAL = yaml.safe_load((DATA / "good_thermal_case.yaml").read_text())
+THERMAL_PATHS = [p for p in _paths(THERMAL) if p]
 
 junk = st.one_of(
     st.none(),
@@ -121,10 +123,10 @@ junk = st.one_of(
 
 
 @st.composite
-def mutated_case(draw):
-    data = copy.deepcopy(GOOD)
+def mutated_case(draw, base=GOOD, paths=ALL_PATHS):
+    data = copy.deepcopy(base)
     for _ in range(draw(st.integers(1, 3))):
-        path = draw(st.sampled_from(ALL_PATHS))
+        path = draw(st.sampled_from(paths))
         parent = data
         try:
             for part in path[:-1]:
@@ -150,6 +152,16 @@ def mutated_case(draw):
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(mutated_case())
 def test_mutations_raise_only_case_errors(data):
+    try:
+        case_from_dict(data, source="fuzz.yaml", base_dir=DATA)
+    except CaseError as err:
+        assert str(err)
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(mutated_case(THERMAL, THERMAL_PATHS))
+def test_thermal_mutations_raise_only_case_errors(data):
+    """Heat, phase change, viscosity laws and wall conditions: junk is a CaseError."""
     try:
         case_from_dict(data, source="fuzz.yaml", base_dir=DATA)
     except CaseError as err:

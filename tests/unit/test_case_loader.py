@@ -19,6 +19,7 @@ from sphcli.case import (
 ROOT = Path(__file__).resolve().parents[2]
 GOOD = ROOT / "tests" / "data" / "good_case.yaml"
 DAM_BREAK = ROOT / "cases" / "dam_break_2d.yaml"
+THERMAL = ROOT / "tests" / "data" / "good_thermal_case.yaml"
 
 
 def test_dam_break_loads_as_documented():
@@ -70,6 +71,48 @@ def test_dump_resolves_files(tmp_path):
     run_dir.mkdir()
     (run_dir / "case.yaml").write_text(dump_case(case))
     load_case(run_dir / "case.yaml")  # the mesh is found from elsewhere
+
+
+def test_thermal_dump_round_trip(tmp_path):
+    shutil.copytree(THERMAL.parent / "property_tables", tmp_path / "property_tables")
+    case = load_case(THERMAL)
+    text = dump_case(case, resolve_files=False)
+    (tmp_path / "case.yaml").write_text(text)
+    again = load_case(tmp_path / "case.yaml")
+    assert again.model_dump() == case.model_dump()
+    assert case_hash(again) == case_hash(case)
+    assert dump_case(again, resolve_files=False) == text
+    run_dir = tmp_path / "run"
+    run_dir.mkdir()
+    (run_dir / "case.yaml").write_text(dump_case(case))
+    from_run = load_case(run_dir / "case.yaml")  # the tables are found from elsewhere
+    assert from_run.materials["alloy"].viscosity.file == str(
+        THERMAL.parent.resolve() / "property_tables" / "mu_of_T.csv"
+    )
+
+
+def test_dump_resolves_table_files():
+    case = load_case(THERMAL)
+    data = yaml.safe_load(dump_case(case))
+    alloy = data["materials"]["alloy"]
+    tables = THERMAL.parent.resolve() / "property_tables"
+    assert alloy["viscosity"]["file"] == str(tables / "mu_of_T.csv")
+    assert alloy["thermal"]["specific_heat"]["file"] == str(tables / "c_of_T.csv")
+    assert alloy["phase_change"]["solid_fraction"]["file"] == str(tables / "fs_of_T.csv")
+    assert case_data(case)["materials"]["alloy"]["viscosity"]["file"] == (
+        "property_tables/mu_of_T.csv"
+    )
+
+
+def test_overrides_reach_into_viscosity_laws():
+    case = load_case(THERMAL, ["materials.paste.viscosity.consistency=0.7"])
+    assert case.materials["paste"].viscosity.consistency == 0.7
+    case = load_case(
+        THERMAL, ["materials.paste.viscosity={law: power_law, consistency: 2, index: 1}"]
+    )
+    assert case.materials["paste"].viscosity_law == "power_law"
+    with pytest.raises(CaseError, match="unknown key 'consistncy' in materials.paste.viscosity"):
+        load_case(THERMAL, ["materials.paste.viscosity.consistncy=0.7"])
 
 
 def test_hash_changes_with_content():

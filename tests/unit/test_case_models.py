@@ -298,3 +298,226 @@ def test_schema_describes_keys():
     ):
         assert key in props and props[key].get("description"), key
     assert "[kg/m^3]" in schema["$defs"]["FluidMaterial"]["properties"]["density"]["description"]
+
+
+# ---------------------------------------------------------------------------- heat, rheology
+
+THERMAL_CASE = ROOT / "tests" / "data" / "good_thermal_case.yaml"
+
+
+def test_thermal_case_validates():
+    from sphcli.case import load_case
+    from sphcli.case.heat import (
+        WallAdiabatic,
+        WallConductingDie,
+        WallHeatTransfer,
+        WallHeldTemperature,
+    )
+    from sphcli.case.materials import (
+        ArrheniusViscosity,
+        HerschelBulkleyViscosity,
+        TableViscosity,
+        TemperatureTable,
+    )
+
+    case = load_case(THERMAL_CASE)
+    al, alloy, paste = (case.materials[n] for n in ("aluminium", "alloy", "paste"))
+    assert isinstance(al.viscosity, ArrheniusViscosity)
+    assert al.viscosity.activation_temperature == 2000.0 and al.viscosity.max == 1.0
+    assert al.thermal.conductivity == 90.0 and al.thermal.specific_heat == 1180.0
+    pc = al.phase_change
+    assert (pc.latent_heat, pc.solidus, pc.liquidus) == (3.97e5, 913.0, 933.0)
+    assert pc.solid_fraction == "linear"
+    assert pc.mushy_viscosity_factor == 1e3 and pc.rigid_above == 0.99
+    assert isinstance(alloy.viscosity, TableViscosity) and alloy.viscosity.of == "temperature"
+    assert isinstance(alloy.thermal.specific_heat, TemperatureTable)
+    assert isinstance(alloy.phase_change.solid_fraction, TemperatureTable)
+    assert alloy.phase_change.mushy_viscosity_factor == 1.0
+    assert alloy.phase_change.rigid_above is None
+    assert isinstance(paste.viscosity, HerschelBulkleyViscosity)
+    assert paste.viscosity.regularisation == 1000.0
+    assert paste.thermal is None and paste.phase_change is None
+    assert [m.viscosity_law for m in (al, alloy, paste)] == [
+        "arrhenius",
+        "table",
+        "herschel_bulkley",
+    ]
+    bodies = {b.name: b for b in case.bodies}
+    assert bodies["melt"].initial.temperature == 943.0
+    assert bodies["blob"].initial.temperature == "930 + 10*y"
+    assert bodies["dollop"].initial.temperature is None
+    forms = {name: bodies[name].thermal for name in ("die", "chill", "lid", "pin")}
+    assert isinstance(forms["die"], WallConductingDie) and forms["die"].depth == 0.02
+    assert isinstance(forms["chill"], WallHeldTemperature) and forms["chill"].temperature == 473
+    assert isinstance(forms["lid"], WallHeatTransfer)
+    assert forms["lid"].heat_transfer_coefficient == 2e3
+    assert isinstance(forms["pin"], WallAdiabatic)
+    assert [f.kind for f in forms.values()] == ["conducting", "held", "heat_transfer", "adiabatic"]
+    assert bodies["melt"].thermal is None
+    assert case.inlets[0].temperature == 943.0
+    assert "solid_fraction" in case.output.fields and "shear_rate" in case.output.fields
+    assert case.probes[0].fields == ["temperature", "solid_fraction", "viscosity", "shear_rate"]
+
+
+def test_reference_viscosity_of_each_law():
+    def fluid(viscosity):
+        return FluidMaterial(density=1000.0, viscosity=viscosity, sound_speed=10.0)
+
+    assert fluid(2e-3).reference_viscosity() == 2e-3
+    assert fluid(2e-3).viscosity_law == "newtonian"
+    arrhenius = {"reference_temperature": 900.0, "activation_temperature": 10.0}
+    cross = {"time_constant": 0.1, "index": 0.8}
+    laws = [
+        ({"law": "arrhenius", "reference": 1e-3, **arrhenius}, 1e-3),
+        ({"law": "power_law", "consistency": 0.5, "index": 0.6}, 0.5),
+        ({"law": "bingham", "plastic_viscosity": 0.1, "yield_stress": 5.0}, 0.1),
+        ({"law": "herschel_bulkley", "consistency": 0.3, "index": 1.4, "yield_stress": 0.0}, 0.3),
+        ({"law": "cross", "zero_shear": 1.0, "infinite_shear": 1e-3, **cross}, 1.0),
+        ({"law": "cross", "zero_shear": 1e-3, "infinite_shear": 2.0, **cross}, 2.0),
+    ]
+    for law, expected in laws:
+        mat = fluid(law)
+        assert mat.viscosity_law == law["law"]
+        assert mat.reference_viscosity() == expected, law
+        assert fluid({**law, "max": 7.0}).reference_viscosity() == 7.0  # max wins
+    table = {"law": "table", "of": "temperature", "file": "mu.csv"}
+    with pytest.raises(ValueError, match="table_values"):
+        fluid(table).reference_viscosity()
+    assert fluid(table).reference_viscosity([1e-3, 0.5, 2e-2]) == 0.5
+    assert fluid({**table, "max": 3.0}).reference_viscosity() == 3.0
+
+
+def test_a_law_built_in_code():
+    from sphcli.case.materials import BinghamViscosity, PowerLawViscosity
+
+    mat = FluidMaterial(
+        density=1000.0,
+        viscosity=PowerLawViscosity(consistency=0.5, index=0.6, max=10.0),
+        sound_speed=10.0,
+    )
+    assert mat.viscosity_law == "power_law" and mat.reference_viscosity() == 10.0
+    assert BinghamViscosity(plastic_viscosity=0.1, yield_stress=1.0).regularisation == 1000.0
+
+
+def test_phase_change_needs_thermal_in_code():
+    from pydantic import ValidationError
+
+    with pytest.raises(ValidationError, match="phase_change needs a thermal key"):
+        FluidMaterial(
+            density=1000.0,
+            viscosity=1e-3,
+            sound_speed=10.0,
+            phase_change={"latent_heat": 1.0, "solidus": 900.0, "liquidus": 910.0},
+        )
+
+
+@pytest.mark.parametrize(
+    ("thermal", "kind"),
+    [
+        ({"temperature": 400.0}, "held"),
+        ({"adiabatic": True}, "adiabatic"),
+        ({}, "adiabatic"),
+        ({"heat_transfer_coefficient": 10.0, "temperature": 400.0}, "heat_transfer"),
+        (
+            {
+                "conductivity": 30.0,
+                "specific_heat": 500.0,
+                "density": 7800.0,
+                "initial_temperature": 400.0,
+                "depth": 0.01,
+            },
+            "conducting",
+        ),
+    ],
+)
+def test_wall_thermal_form_is_told_by_its_keys(thermal, kind):
+    data = minimal()
+    data["materials"]["water"]["thermal"] = {"conductivity": 0.6, "specific_heat": 4180.0}
+    data["bodies"][0]["initial"] = {"temperature": 300.0}
+    data["bodies"].append(
+        {
+            "name": "tank",
+            "role": "wall",
+            "shape": {"type": "box", "min": [0, 0], "max": [1, 1]},
+            "thermal": thermal,
+        }
+    )
+    case = case_from_dict(data)
+    assert case.bodies[1].thermal.kind == kind
+    # the dumped case loads again as the same form
+    again = case_from_dict(case.model_dump(mode="json", exclude_none=True))
+    assert again.bodies[1].thermal == case.bodies[1].thermal
+
+
+def test_heat_off_allows_viscosity_fields_and_no_wall_thermal():
+    data = minimal(
+        output={"interval": 0.01, "fields": ["velocity", "viscosity", "shear_rate"]},
+        probes=[{"name": "p", "type": "point", "position": [0.5, 0.5], "fields": ["viscosity"]}],
+    )
+    data["bodies"].append(
+        {"name": "tank", "role": "wall", "shape": {"type": "box", "min": [0, 0], "max": [1, 1]}}
+    )
+    case = case_from_dict(data)
+    assert case.bodies[1].thermal is None  # adiabatic; None keeps old dumps unchanged
+    assert case.output.fields == ["velocity", "viscosity", "shear_rate"]
+
+
+def test_heat_errors_name_the_key():
+    data = minimal()
+    data["materials"]["water"]["thermal"] = {"conductivity": 0.6, "specific_heat": 4180.0}
+    with pytest.raises(CaseError) as info:
+        case_from_dict(data)
+    assert info.value.path == "bodies[0].initial.temperature"
+    assert "material 'water' has thermal: give the initial temperature [K]" in info.value.message
+    data["bodies"][0]["initial"] = {"temperature": 0.0}
+    with pytest.raises(CaseError) as info:
+        case_from_dict(data)
+    assert info.value.path == "bodies[0].initial.temperature"
+    assert info.value.message == "must be greater than 0 K (given: 0)"
+    data["bodies"][0]["initial"] = {"temperature": 300.0}
+    data["bodies"][0]["thermal"] = {"temperature": 300.0}
+    with pytest.raises(CaseError) as info:
+        case_from_dict(data)
+    assert info.value.path == "bodies[0].thermal"
+    assert "only allowed on wall bodies" in info.value.message
+
+
+def test_field_names_live_in_one_place():
+    from sphcli.case import heat, models
+
+    assert models.THERMAL_FIELDS is heat.THERMAL_FIELDS
+    assert set(models.THERMAL_FIELDS) <= set(models.PHYSICS_FIELDS)
+    for names in (models.FIELDS, models.PROBE_FIELDS):
+        assert set(models.PHYSICS_FIELDS) <= set(names)
+    assert models.FIELDS[:7] == (
+        "velocity",
+        "pressure",
+        "density",
+        "material",
+        "mass",
+        "body",
+        "id",
+    )
+    schema = case_json_schema()["$defs"]
+    assert schema["Output"]["properties"]["fields"]["items"]["enum"] == list(models.FIELDS)
+    assert schema["PointProbe"]["properties"]["fields"]["items"]["enum"] == list(
+        models.PROBE_FIELDS
+    )
+
+
+def test_materials_are_importable_from_models():
+    from sphcli.case import materials, models
+
+    assert models.FluidMaterial is materials.FluidMaterial
+    assert models.TaitEOS is materials.TaitEOS
+
+
+def test_schema_describes_heat_keys():
+    defs = case_json_schema()["$defs"]
+    assert "[W/m/K]" in defs["ThermalProperties"]["properties"]["conductivity"]["description"]
+    assert "[J/kg]" in defs["PhaseChange"]["properties"]["latent_heat"]["description"]
+    assert "[Pa s]" in defs["FluidMaterial"]["properties"]["viscosity"]["description"]
+    assert defs["PowerLawViscosity"]["properties"]["index"]["maximum"] == 2
+    assert defs["WallAdiabatic"]["properties"]["adiabatic"]["const"] is True
+    assert "[K]" in defs["Initial"]["properties"]["temperature"]["description"]
+    assert "[K]" in defs["Inlet"]["properties"]["temperature"]["description"]

@@ -1,0 +1,44 @@
+# expect: bodies[1].thermal: heat is off: no material has a thermal key (add thermal to a material, or remove this key)
+name: good_case
+description: test fixture
+dimensions: 2
+domain: {min: [-0.1, -0.1], max: [1.1, 1.1]}
+particles: {spacing: 0.02, smoothing_ratio: 1.3, kernel: wendland_c2}
+gravity: [0.0, -9.81]
+materials:
+  water: {type: fluid, density: 1000.0, viscosity: 1.0e-3, sound_speed: 20.0}
+  oil: {type: fluid, density: 900.0, viscosity: 1e-1, reference_velocity: 2.0, eos: {gamma: 7}}
+bodies:
+  - name: column
+    role: fluid
+    material: water
+    shape: {type: box, min: [0.0, 0.0], max: [0.3, 0.5]}
+    initial: {velocity: ["sin(2*pi*x)*cos(2*pi*y)", 0.0], hydrostatic: true}
+  - name: tank
+    role: wall
+    shape: {type: box, min: [0.0, 0.0], max: [1.0, 1.0]}
+    open_faces: ["+y"]
+    boundary: {method: wall_force}
+    thermal: {temperature: 473.0}
+  - name: paddle
+    role: wall
+    shape: {type: polygon, points: [[0.8, 0.1], [0.9, 0.1], [0.85, 0.3]]}
+    fluid_side: outside
+    motion: {type: oscillation, direction: [1.0, 0.0], amplitude: "0.01*min(t/0.1, 1)", frequency: 2.0}
+  - name: drop
+    role: fluid
+    material: oil
+    shape: {type: sphere, center: [0.6, 0.6], radius: 0.05}
+inlets:
+  - {name: gate, material: water, shape: {type: box, min: [0.0, 0.6], max: [0.0, 0.7]}, velocity: [1.0, 0.0], stop: 0.05}
+time: {end: 0.1, cfl: 0.25, dt_max: 1.0e-3}
+output: {interval: 0.02}
+probes:
+  - {name: front, type: extent, material: water, axis: x, interval: 0.002}
+  - {name: p_wall, type: point, position: [1.0, 0.01], fields: [pressure]}
+  - {name: h_mid, type: gauge, position: [0.5], interval: 0.002}
+  - {name: paddle_motion, type: body, body: paddle}
+  - {name: all, type: totals}
+checkpoint: {interval: 0.05}
+outlets:
+  - {name: drain, material: water, shape: {type: box, min: [0.9, 0.0], max: [0.9, 0.1]}}
