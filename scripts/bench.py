@@ -1,7 +1,7 @@
 #!/usr/bin/env python
 """Benchmarks of the sphcli solver (issue 5), against the yardstick of the same run.
 
-usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,b,c] [--json FILE]
+usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,h,b,c] [--json FILE]
                                [--stability] [--no-startup] [--no-tts] [--loop-seconds S]
 
 Cases
@@ -9,6 +9,8 @@ Cases
      at the top, dx = 0.01 (23,618 particles: 20,000 fluid, 3,618 wall in 3 layers),
      Wendland C2, h = 1.3 dx, c_s = 10 sqrt(2 g H) = 62.64 m/s, artificial viscosity
      0.1, no physical viscosity, symplectic integrator (one force evaluation per step)
+  h  case a with heat on: the column at 350 K, the tank's walls held at 300 K; its
+     step cost against case a's is the cost of the heat module (target: at most 1.3)
   b  3D SPHERIC benchmark 2 (Kleefsman et al. 2005): tank 3.22 x 1.0 x 1.0 m (open top),
      water column 1.228 x 1.0 x 0.55 m at x in [1.992, 3.22], box obstacle
      0.161 x 0.403 x 0.161 m at x in [0.6635, 0.8245], centred in y; dx = 0.016:
@@ -70,11 +72,13 @@ YS_KEY = "particle_steps_per_s"  # the yardstick's throughput field
 FRAME_INTERVAL = 0.02  # dam-break default output interval [simulated s]
 FRAME_FIELDS = ["velocity", "pressure", "density", "material"]
 G = 9.81
-PHASES = ("neighbours", "fluid", "walls", "integrate", "reorder")
+PHASES = ("neighbours", "fluid", "walls", "heat", "rheology", "integrate", "reorder")
 PHASE_LABELS = {
     "neighbours": "neighbour search",
     "fluid": "rates (fluid)",
     "walls": "boundaries (walls)",
+    "heat": "heat (conduction)",
+    "rheology": "viscosity laws",
     "integrate": "integration",
     "reorder": "reorder",
     "other": "other (dt, exits, python)",
@@ -125,6 +129,20 @@ def case_a(dx: float, end: float = 2.0) -> dict:
         "output": {"interval": FRAME_INTERVAL, "fields": FRAME_FIELDS},
         "numerics": {"artificial_viscosity": 0.1, "integrator": "symplectic"},
     }
+
+
+def case_h(dx: float, end: float = 2.0) -> dict:
+    """Case a with heat on: the water carries heat (k = 0.6 W/m/K, c = 4180 J/kg/K), the
+    column starts at 350 K and the tank's walls are held at 300 K, so conduction runs in
+    the fluid and through the walls (physics/thermal.py). Against case a it gives the
+    cost of the heat module."""
+    data = case_a(dx, end)
+    data["name"] = "bench_dam_break_2d_heat"
+    data["description"] = "benchmark case h: case a with heat (held walls)"
+    data["materials"]["water"]["thermal"] = {"conductivity": 0.6, "specific_heat": 4180.0}
+    data["bodies"][0]["initial"]["temperature"] = 350.0
+    data["bodies"][1]["thermal"] = {"temperature": 300.0}
+    return data
 
 
 def case_b(dx: float, end: float = 1.0) -> dict:
@@ -204,9 +222,10 @@ def case_c(dx: float, end: float = 1.0) -> dict:
     }
 
 
-CASE_BUILDERS = {"a": case_a, "b": case_b, "c": case_c}
+CASE_BUILDERS = {"a": case_a, "h": case_h, "b": case_b, "c": case_c}
 CASE_TITLES = {
     "a": "2D dam break (PySPH)",
+    "h": "2D dam break with heat",
     "b": "3D SPHERIC bm 2",
     "c": "3D tank (scaling)",
 }
@@ -216,6 +235,7 @@ CASE_TITLES = {
 SIZES = {
     "full": {
         "a": [("a", "dx=0.01", 0.01, 23_618)],
+        "h": [("h", "dx=0.01", 0.01, 23_618)],
         "b": [("b", "~300k", 0.016, 309_595)],
         "c": [
             ("c", "~30k", 0.032, 31_480),
@@ -225,6 +245,7 @@ SIZES = {
     },
     "quick": {
         "a": [("a", "dx=0.02", 0.02, 6_818)],
+        "h": [("h", "dx=0.02", 0.02, 6_818)],
         "b": [("b", "~40k", 0.038, 39_200)],
         "c": [("c", "~30k", 0.032, 31_480), ("c", "~100k", 0.02, 101_208)],
     },
@@ -1029,6 +1050,10 @@ def analyse(result: dict, max_threads: int) -> None:
         target(f"a: efficiency ({t} thr)", ">= 0.55", e, e and e >= 0.55, ".2f")
         e = (ra.get("interleaved") or {}).get("efficiency")
         target(f"a: efficiency, interleaved ({t} thr)", ">= 0.55", e, e and e >= 0.55, ".2f")
+    rh = rec("h", t)
+    if ra and rh and ra.get("particle_steps_per_second") and rh.get("particle_steps_per_second"):
+        ratio = ra["particle_steps_per_second"] / rh["particle_steps_per_second"]
+        target(f"h: step cost with heat / case a ({t} thr)", "<= 1.30", ratio, ratio <= 1.3, ".3f")
     tts = result.get("time_to_solution")
     if tts and tts.get("wall_seconds") is not None:
         target(
@@ -1171,7 +1196,7 @@ def main(argv: list[str] | None = None) -> int:
         default=[1, 2],
         help="thread counts, comma-separated (default 1,2); a single N means 1,N",
     )
-    ap.add_argument("--cases", default="a,b,c", help="cases to run, comma-separated (a,b,c)")
+    ap.add_argument("--cases", default="a,h,b,c", help="cases to run, comma-separated (a,h,b,c)")
     ap.add_argument("--json", type=Path, help="write the records and derived numbers here")
     ap.add_argument("--stability", action="store_true", help="also run case a to t = 2 s")
     ap.add_argument("--no-startup", action="store_true", help="skip the cold/warm start runs")
@@ -1188,7 +1213,7 @@ def main(argv: list[str] | None = None) -> int:
     cases = [c.strip() for c in args.cases.split(",") if c.strip()]
     for c in cases:
         if c not in CASE_BUILDERS:
-            ap.error(f"unknown case {c!r}; choose from a, b, c")
+            ap.error(f"unknown case {c!r}; choose from a, h, b, c")
     import numba
 
     cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
@@ -1232,7 +1257,7 @@ def main(argv: list[str] | None = None) -> int:
     for case in cases:
         for key, label, dx, n_est in SIZES[mode][case]:
             spec = {"case": key, "dx": dx}
-            dim = 2 if key == "a" else 3
+            dim = 2 if key in ("a", "h") else 3
             for t in threads:
                 log(f"case {key} {label} (dx={dx}), {t} thread(s) ...")
                 # yardstick before and after (drift on a shared machine), ours between

@@ -30,6 +30,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests" / "validation"))
 
 import analytic  # noqa: E402
+import heat_bench as heat  # noqa: E402
+import rheology_bench as rheo  # noqa: E402
 import validation_bench as bench  # noqa: E402
 
 # name: (full-resolution call, quick call)
@@ -64,10 +66,59 @@ BENCHMARKS = {
             bench.run_conservation("predictor_corrector"),
         ],
     ),
+    # heat and rheology (issue 12): the full run checks both resolutions
+    "slabs": (lambda: [heat.run_slabs(0.01), heat.run_slabs(0.005)], lambda: heat.run_slabs(0.01)),
+    "held_wall": (
+        lambda: [heat.run_held_wall(0.01), heat.run_held_wall(0.005)],
+        lambda: heat.run_held_wall(0.01),
+    ),
+    "stefan": (
+        lambda: [heat.run_stefan(0.01), heat.run_stefan(0.005)],
+        lambda: heat.run_stefan(0.01),
+    ),
+    "energy": (
+        lambda: [heat.run_energy_box("energy_box"), heat.run_energy_box("energy_box_die")],
+        lambda: [heat.run_energy_box("energy_box"), heat.run_energy_box("energy_box_die")],
+    ),
+    "power_law": (
+        lambda: [
+            rheo.run_power_law(0.5, 20),
+            rheo.run_power_law(0.5, 40),
+            rheo.run_power_law(1.5, 40),
+            rheo.run_power_law(1.5, 80),
+        ],
+        lambda: [rheo.run_power_law(0.5, 20), rheo.run_power_law(1.5, 40)],
+    ),
+    "bingham": (lambda: [rheo.run_bingham(20), rheo.run_bingham(40)], lambda: rheo.run_bingham(20)),
+    "arrhenius_couette": (
+        lambda: [rheo.run_arrhenius_couette(20), rheo.run_arrhenius_couette(40)],
+        lambda: rheo.run_arrhenius_couette(20),
+    ),
 }
 
 
 # ---------------------------------------------------------------------------- plots
+
+
+def _plot_profile(res, ax):
+    """A profile against its analytic curve: temperature along x, or u against y."""
+    s = res.series
+    if "T" in s:
+        ax.plot(s["x"], s["T"], ".", ms=3, label="SPH (column means)")
+        ax.plot(s["x"], s["exact"], lw=1, label="analytic")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("T [K]")
+    elif "front" in s:
+        ax.plot(np.sqrt(s["t"]), s["front"], "o", label="SPH front (f_s = 0.5)")
+        ax.plot(np.sqrt(s["t"]), s["exact"], lw=1, label="2 lambda sqrt(alpha t)")
+        ax.set_xlabel("sqrt(t) [s^0.5]")
+        ax.set_ylabel("front [m]")
+    else:
+        ax.plot(s["u"], s["y"], ".", ms=3, label="SPH (row means)")
+        ax.plot(s["exact"], s["y"], lw=1, label="analytic")
+        ax.set_xlabel("u [m/s]")
+        ax.set_ylabel("y [m]")
+    ax.legend(fontsize=7)
 
 
 def _plot_hydrostatic(res, ax):
@@ -194,6 +245,9 @@ def plot(res, path: Path) -> bool:
     elif b == "spheric2":
         fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
         _plot_spheric2(res, axes)
+    elif res.series and any(k in res.series for k in ("T", "front", "u")):
+        fig, ax = plt.subplots(figsize=(6, 4))
+        _plot_profile(res, ax)
     else:
         return False
     fig.suptitle(f"{b} [{res.resolution}]", fontsize=10)
@@ -276,8 +330,10 @@ def main(argv=None) -> int:
             traceback.print_exc()
             continue
         results = results if isinstance(results, list) else [results]
-        for res in results:
+        for k, res in enumerate(results):
             suffix = "_fine" if name.endswith("_fine") else ""
+            # several results of one benchmark (resolutions, variants) get one plot each
+            suffix += f"_{k}" if len(results) > 1 and name not in ("conservation",) else ""
             if plot(res, out / f"{res.benchmark}{suffix}.png") and suffix:
                 res.benchmark += suffix
             rows.append(res)

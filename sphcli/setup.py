@@ -32,11 +32,18 @@ from sphcli.geometry.lattice import (
     wall_band,
 )
 from sphcli.geometry.shapes import GeometryError, build_shape
+from sphcli.heat_setup import (
+    add_heat_module,
+    initial_fluid_heat,
+    initial_wall_heat,
+    wall_band_layers,
+)
 from sphcli.io.probes import ProbeContext
 from sphcli.io.tables import interpolate_rows, parse_time_table
 from sphcli.physics import kernels
 from sphcli.physics.boundary import BOUNDARY_METHODS
 from sphcli.physics.fluid import viscous_xi
+from sphcli.rheology_setup import add_rheology_module, newtonian_viscosity
 from sphcli.solver.config import MaterialTable, SolverConfig, WallMotion
 from sphcli.solver.inlets import InletSource
 from sphcli.solver.motion import TimeSignal, parse_motion_table
@@ -67,7 +74,7 @@ def material_table(case: Case) -> MaterialTable:
         rho0.append(mat.density)
         c.append(mat.resolved_sound_speed())
         gamma.append(mat.eos.gamma)
-        mu.append(mat.viscosity)
+        mu.append(newtonian_viscosity(mat))
         pb.append(mat.eos.background_pressure)
     return MaterialTable(
         names, np.array(rho0), np.array(c), np.array(gamma), np.array(mu), np.array(pb)
@@ -284,7 +291,7 @@ def build_config(case: Case) -> SolverConfig:
         for i, body in enumerate(case.bodies)
         if body.motion is not None and body.role == "wall"
     ]
-    return SolverConfig(
+    config = SolverConfig(
         dim=dim,
         spacing=case.particles.spacing,
         h=h,
@@ -314,6 +321,9 @@ def build_config(case: Case) -> SolverConfig:
         outlets=_outlet_sinks(case, mats),
         body_names=[b.name for b in case.bodies],
     )
+    add_heat_module(case, config)
+    add_rheology_module(case, config)
+    return config
 
 
 def _shape(case: Case, index: int, body):
@@ -357,7 +367,14 @@ def build_walls(case: Case, config: SolverConfig, shapes: dict | None = None) ->
             continue
         shape = shapes[i]
         try:
-            pts, normals = wall_band(shape, dx, origin, layers, body.fluid_side, body.open_faces)
+            pts, normals = wall_band(
+                shape,
+                dx,
+                origin,
+                wall_band_layers(case, body, layers),
+                body.fluid_side,
+                body.open_faces,
+            )
         except GeometryError as exc:
             raise _case_error(case, f"bodies[{i}]", str(exc)) from exc
         if not len(pts):
@@ -538,6 +555,9 @@ def build_state(case: Case, config: SolverConfig) -> SimulationState:
     fluid = build_fluid(case, config, wall, shapes)
     if any(b.initial.hydrostatic for b in case.bodies if b.role == "fluid"):
         _hydrostatic_walls(config, fluid, wall)
+    if config.heat is not None:
+        initial_wall_heat(case, config, wall)
+        initial_fluid_heat(case, config, fluid)
     fluid["id"][:] = np.arange(len(fluid))
     wall["id"][:] = len(fluid) + np.arange(len(wall))
     counters = {"next_id": len(fluid) + len(wall)}
@@ -554,6 +574,7 @@ def probe_context(case: Case, config: SolverConfig) -> ProbeContext:
         gravity=config.gravity[: case.dimensions].copy(),
         material_ids={name: i for i, name in enumerate(config.materials.names)},
         body_ids={b.name: i for i, b in enumerate(case.bodies)},
+        heat=config.heat is not None,
     )
 
 

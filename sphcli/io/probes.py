@@ -73,6 +73,8 @@ class ProbeContext:
     gravity: np.ndarray
     material_ids: dict[str, int] = field(default_factory=dict)
     body_ids: dict[str, int] = field(default_factory=dict)
+    #: heat is on: the totals probe adds thermal_energy and heat_into_walls
+    heat: bool = False
 
 
 # ---------------------------------------------------------------------------- snapshots
@@ -134,7 +136,8 @@ def probe_columns(probe, ctx: ProbeContext) -> list[str]:
     if t == "extent":
         return ["min", "max"]
     if t == "totals":
-        return ["mass", "kinetic_energy", "particles", "inflow", "outflow"]
+        heat = ["thermal_energy", "heat_into_walls"] if ctx.heat else []
+        return ["mass", "kinetic_energy", "particles", "inflow", "outflow", *heat]
     if t == "body":
         cols = _vec_columns("position", ctx.dim) + _vec_columns("velocity", ctx.dim)
         cols += _vec_columns("force", ctx.dim)
@@ -270,21 +273,35 @@ def _flows(probe, snapshot) -> list[float]:
     return [float(counters.get(f"{k}_mass{suffix}", 0.0)) for k in ("inflow", "outflow")]
 
 
+def _heat_totals(snapshot, fluid, mask, ctx) -> list[float]:
+    """thermal_energy sum m H [J] of the selected fluid and the heat_into_walls counter
+    [J] (nothing without heat; NaN where the snapshot lacks them)."""
+    if not ctx.heat:
+        return []
+    energy = math.nan
+    if mask is not None and "mass" in fluid and "enthalpy" in fluid:
+        energy = float(np.dot(fluid["mass"][mask], fluid["enthalpy"][mask]))
+    counters = snapshot.get(COUNTERS)
+    into_walls = math.nan if counters is None else float(counters.get("heat_into_walls", 0.0))
+    return [energy, into_walls]
+
+
 def _totals(probe, snapshot, ctx, cache) -> list[float]:
     fluid = _fluid(snapshot)
     flows = _flows(probe, snapshot)
     mask = _material_mask(fluid, probe, ctx) if "x" in fluid else None
+    heat = _heat_totals(snapshot, fluid, mask, ctx)
     if mask is None:
-        return [math.nan, math.nan, 0.0, *flows]
+        return [math.nan, math.nan, 0.0, *flows, *heat]
     count = float(np.count_nonzero(mask))
     if "mass" not in fluid:
-        return [math.nan, math.nan, count, *flows]
+        return [math.nan, math.nan, count, *flows, *heat]
     m = fluid["mass"][mask]
     ke = math.nan
     if "v" in fluid:
         v = fluid["v"][mask]
         ke = float(0.5 * np.dot(m, np.einsum("ij,ij->i", v, v)))
-    return [float(m.sum()), ke, count, *flows]
+    return [float(m.sum()), ke, count, *flows, *heat]
 
 
 def _body(probe, snapshot, ctx, cache) -> list[float]:

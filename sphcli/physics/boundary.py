@@ -63,8 +63,10 @@ wall-gathers-fluid pass computes d rho_k / dt for dynamic particles.
 import numpy as np
 from numba import njit, prange
 
+from sphcli.physics.fluid import tait_pressure
 from sphcli.physics.kernels import kernel_wf
-from sphcli.physics.pairs import cell_coords, wrap_cell
+from sphcli.physics.module import FieldSpec, PhysicsModule
+from sphcli.physics.pairs import cell_coords, neighbour_cell, stencil_size
 
 WALL_FORCE = 0
 DYNAMIC_PARTICLES = 1
@@ -146,104 +148,47 @@ def floor_wall_density(rho, material, rho0):
 
 
 @njit(parallel=True, fastmath=True, cache=True)
-def wall_continuity(
-    axes,
-    xw,
-    vw,
-    drho_w,
-    xf,
-    vf,
-    massf,
-    cell_of_w,
-    fcell_start,
-    fcell_order,
-    ncell,
-    period,
-    kernel,
-    h,
-    norm,
-    support,
-):
-    """Dynamic wall particles: d rho_k / dt = sum_f m_f (v_k - v_f) . grad_k W_kf."""
+def wall_continuity(axes, wall, fluid, cells, grid, kern, drho_w):
+    """Dynamic wall particles: d rho_k / dt = sum_f m_f (v_k - v_f) . grad_k W_kf.
+
+    ``wall`` = (x, v) of the walls, ``fluid`` = (x, v, mass), ``cells`` = (cell_of of
+    the walls, cell_start and cell_order of the fluid); ``grid``, ``kern`` as in
+    physics/pairs.py."""
+    xw, vw = wall
+    xf, vf, massf = fluid
+    cell_of_w, fcell_start, fcell_order = cells
+    ncell, period = grid
+    kernel, h, norm, support = kern
     n = xw.shape[0]
     three = len(axes) == 3
-    zlo = -1 if three else 0
-    zhi = 2 if three else 1
     support2 = support * support
     inv_h = 1.0 / h
     for k in prange(n):
         cx, cy, cz = cell_coords(cell_of_w[k], ncell)
         dr = 0.0
-        for oz in range(zlo, zhi):
-            kz, sz, okz = wrap_cell(cz + oz, ncell[2], period[2])
-            if not okz:
+        for o in range(stencil_size(axes)):
+            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, ncell, period)
+            if not ok:
                 continue
-            for oy in range(-1, 2):
-                ky, sy, oky = wrap_cell(cy + oy, ncell[1], period[1])
-                if not oky:
+            for slot in range(fcell_start[c], fcell_start[c + 1]):
+                i = fcell_order[slot]
+                rx = xw[k, 0] - xf[i, 0] + sx
+                ry = xw[k, 1] - xf[i, 1] + sy
+                rz = (xw[k, 2] - xf[i, 2] + sz) if three else 0.0
+                r2 = rx * rx + ry * ry + rz * rz
+                if r2 >= support2:
                     continue
-                for ox in range(-1, 2):
-                    kx, sx, okx = wrap_cell(cx + ox, ncell[0], period[0])
-                    if not okx:
-                        continue
-                    c = kx + ncell[0] * (ky + ncell[1] * kz)
-                    for slot in range(fcell_start[c], fcell_start[c + 1]):
-                        i = fcell_order[slot]
-                        rx = xw[k, 0] - xf[i, 0] + sx
-                        ry = xw[k, 1] - xf[i, 1] + sy
-                        rz = (xw[k, 2] - xf[i, 2] + sz) if three else 0.0
-                        r2 = rx * rx + ry * ry + rz * rz
-                        if r2 >= support2:
-                            continue
-                        _, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
-                        ux = vw[k, 0] - vf[i, 0]
-                        uy = vw[k, 1] - vf[i, 1]
-                        uz = (vw[k, 2] - vf[i, 2]) if three else 0.0
-                        dr += massf[i] * (ux * rx + uy * ry + uz * rz) * f
+                _, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
+                ux = vw[k, 0] - vf[i, 0]
+                uy = vw[k, 1] - vf[i, 1]
+                uz = (vw[k, 2] - vf[i, 2]) if three else 0.0
+                dr += massf[i] * (ux * rx + uy * ry + uz * rz) * f
         drho_w[k] = dr
 
 
 @njit(parallel=True, fastmath=True, cache=True)
 def fluid_wall_rates(
-    axes,
-    x,
-    v,
-    rho,
-    p_over_rho2,
-    material,
-    xw,
-    vw,
-    rhow,
-    p_over_rho2_w,
-    massw,
-    slip,
-    method,
-    normal,
-    depth,
-    back,
-    wcell_start,
-    wcell_order,
-    near,
-    cell_of,
-    ncell,
-    period,
-    kernel,
-    h,
-    norm,
-    support,
-    r0,
-    force_d,
-    sound_speed,
-    viscosity,
-    xi,
-    eta2,
-    alpha,
-    shifting,
-    drho,
-    acc,
-    grad_c,
-    kernel_sum,
-    wall_weight,
+    axes, fluid, wall, cells, grid, kern, wall_consts, mats, scheme, flags, out, shift_out
 ):
     """Fluid particles gather from wall particles; adds into ``drho`` and ``acc``
     (and, when ``shifting``, the wall's share of ``grad_c`` and ``kernel_sum``), and
@@ -257,10 +202,26 @@ def fluid_wall_rates(
     a tank leaves most of the fluid out of this pass; the others get no wall terms. The
     parallel loop runs over that list, not over all fluid particles, so both threads
     get wall work (in cell order the particles near walls bunch in a few index ranges).
+
+    Tuples: ``fluid`` = (x, v, rho, P/rho^2, material); ``wall`` = (x, v, rho, P/rho^2,
+    mass, slip, method, normal, depth, back); ``cells`` = (cell_start, cell_order of the
+    walls, the ``near`` fluid indices, cell_of of the fluid); ``wall_consts`` = (r0,
+    D); ``mats`` = (c_s, mu) per material; ``scheme`` as for fluid_fluid_rates;
+    ``out`` = (drho, acc, wall_weight); ``shift_out`` = (grad_c, kernel_sum).
     """
+    x, v, rho, p_over_rho2, material = fluid
+    xw, vw, rhow, p_over_rho2_w, massw, slip, method, normal, depth, back = wall
+    wcell_start, wcell_order, near, cell_of = cells
+    ncell, period = grid
+    kernel, h, norm, support = kern
+    r0, force_d = wall_consts
+    sound_speed, viscosity, mu = mats
+    per_particle = mu.shape[0] > 0
+    xi, eta2, alpha = scheme[0], scheme[1], scheme[2]
+    shifting, velocity_gradient = flags
+    drho, acc, wall_weight = out
+    grad_c, kernel_sum, grad_v = shift_out
     three = len(axes) == 3
-    zlo = -1 if three else 0
-    zhi = 2 if three else 1
     support2 = support * support
     inv_h = 1.0 / h
     wall_weight[:] = 0.0
@@ -270,8 +231,17 @@ def fluid_wall_rates(
         mi = material[i]
         rhoi = rho[i]
         ci = sound_speed[mi]
-        visc = 2.0 * viscosity[mi]
+        visc = 2.0 * (mu[i] if per_particle else viscosity[mi])
         dr = 0.0
+        g00 = 0.0
+        g01 = 0.0
+        g02 = 0.0
+        g10 = 0.0
+        g11 = 0.0
+        g12 = 0.0
+        g20 = 0.0
+        g21 = 0.0
+        g22 = 0.0
         ax = 0.0
         ay = 0.0
         az = 0.0
@@ -283,77 +253,91 @@ def fluid_wall_rates(
         fx = 0.0
         fy = 0.0
         fz = 0.0
-        for oz in range(zlo, zhi):
-            kz, sz, okz = wrap_cell(cz + oz, ncell[2], period[2])
-            if not okz:
+        for o in range(stencil_size(axes)):
+            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, ncell, period)
+            if not ok:
                 continue
-            for oy in range(-1, 2):
-                ky, sy, oky = wrap_cell(cy + oy, ncell[1], period[1])
-                if not oky:
+            for slot in range(wcell_start[c], wcell_start[c + 1]):
+                k = wcell_order[slot]
+                rx = x[i, 0] - xw[k, 0] + sx
+                ry = x[i, 1] - xw[k, 1] + sy
+                rz = (x[i, 2] - xw[k, 2] + sz) if three else 0.0
+                r2 = rx * rx + ry * ry + rz * rz
+                if r2 >= support2:
                     continue
-                for ox in range(-1, 2):
-                    kx, sx, okx = wrap_cell(cx + ox, ncell[0], period[0])
-                    if not okx:
-                        continue
-                    c = kx + ncell[0] * (ky + ncell[1] * kz)
-                    for slot in range(wcell_start[c], wcell_start[c + 1]):
-                        k = wcell_order[slot]
-                        rx = x[i, 0] - xw[k, 0] + sx
-                        ry = x[i, 1] - xw[k, 1] + sy
-                        rz = (x[i, 2] - xw[k, 2] + sz) if three else 0.0
-                        r2 = rx * rx + ry * ry + rz * rz
-                        if r2 >= support2:
-                            continue
-                        w, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
-                        mk = massw[k]
-                        inv = 1.0 / (r2 + eta2)
-                        # relative velocity to the wall itself (continuity, artificial viscosity)
-                        ux = v[i, 0] - vw[k, 0]
-                        uy = v[i, 1] - vw[k, 1]
-                        uz = (v[i, 2] - vw[k, 2]) if three else 0.0
-                        ur = ux * rx + uy * ry + uz * rz
-                        nz = normal[k, 2] if three else 0.0
-                        proj = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz
-                        side, depth_k = wall_side(proj, depth[k], back[k])
-                        dist = side * proj - depth_k
-                        dynamic = method[k] == 1
-                        coef, wpsi, rhok = fluid_wall_pair(
-                            dynamic,
-                            slip[k] == 0,
-                            p_over_rho2[i],
-                            p_over_rho2_w[k],
-                            rhoi,
-                            rhow[k],
-                            ci,
-                            visc,
-                            depth_k,
-                            dist,
-                            ur,
-                            inv,
-                            w,
-                            r0,
-                            force_d,
-                            alpha,
-                            xi,
-                            h,
-                        )
-                        if dynamic:
-                            dr += mk * ur * f
-                        else:
-                            wsum += w
-                            fx += side * wpsi * normal[k, 0]
-                            fy += side * wpsi * normal[k, 1]
-                            fz += side * wpsi * nz
-                        g = mk * coef * f
-                        ax -= g * rx
-                        ay -= g * ry
-                        az -= g * rz
-                        if shifting:
-                            vk = mk / rhok
-                            ks += vk * w
-                            gcx += vk * f * rx
-                            gcy += vk * f * ry
-                            gcz += vk * f * rz
+                w, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
+                mk = massw[k]
+                inv = 1.0 / (r2 + eta2)
+                # relative velocity to the wall itself (continuity, artificial viscosity)
+                ux = v[i, 0] - vw[k, 0]
+                uy = v[i, 1] - vw[k, 1]
+                uz = (v[i, 2] - vw[k, 2]) if three else 0.0
+                ur = ux * rx + uy * ry + uz * rz
+                nz = normal[k, 2] if three else 0.0
+                proj = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz
+                side, depth_k = wall_side(proj, depth[k], back[k])
+                dist = side * proj - depth_k
+                dynamic = method[k] == DYNAMIC_PARTICLES
+                coef, wpsi, rhok = fluid_wall_pair(
+                    dynamic,
+                    slip[k] == 0,
+                    p_over_rho2[i],
+                    p_over_rho2_w[k],
+                    rhoi,
+                    rhow[k],
+                    ci,
+                    visc,
+                    depth_k,
+                    dist,
+                    ur,
+                    inv,
+                    w,
+                    r0,
+                    force_d,
+                    alpha,
+                    xi,
+                    h,
+                )
+                if dynamic:
+                    dr += mk * ur * f
+                else:
+                    wsum += w
+                    fx += side * wpsi * normal[k, 0]
+                    fy += side * wpsi * normal[k, 1]
+                    fz += side * wpsi * nz
+                g = mk * coef * f
+                ax -= g * rx
+                ay -= g * ry
+                az -= g * rz
+                if shifting:
+                    vk = mk / rhok
+                    ks += vk * w
+                    gcx += vk * f * rx
+                    gcy += vk * f * ry
+                    gcz += vk * f * rz
+                if velocity_gradient and slip[k] == 0:
+                    # v_k - v_a = -beta (v_a - v_w), u = v_a - v_w
+                    vb = -(1.0 + depth_k / max(dist, 0.5 * r0)) * mk / rhok * f
+                    g00 += vb * ux * rx
+                    g01 += vb * ux * ry
+                    g02 += vb * ux * rz
+                    g10 += vb * uy * rx
+                    g11 += vb * uy * ry
+                    g12 += vb * uy * rz
+                    g20 += vb * uz * rx
+                    g21 += vb * uz * ry
+                    g22 += vb * uz * rz
+        if velocity_gradient:
+            grad_v[i, 0, 0] += g00
+            grad_v[i, 0, 1] += g01
+            grad_v[i, 1, 0] += g10
+            grad_v[i, 1, 1] += g11
+            if three:
+                grad_v[i, 0, 2] += g02
+                grad_v[i, 1, 2] += g12
+                grad_v[i, 2, 0] += g20
+                grad_v[i, 2, 1] += g21
+                grad_v[i, 2, 2] += g22
         if shifting:
             kernel_sum[i] += ks
             grad_c[i, 0] += gcx
@@ -373,43 +357,7 @@ def fluid_wall_rates(
 
 
 @njit(parallel=True, fastmath=True, cache=True)
-def wall_reaction(
-    axes,
-    xw,
-    vw,
-    rhow,
-    p_over_rho2_w,
-    massw,
-    slip,
-    method,
-    normal,
-    depth,
-    back,
-    x,
-    v,
-    rho,
-    p_over_rho2,
-    mass,
-    material,
-    wall_weight,
-    cell_of_w,
-    fcell_start,
-    fcell_order,
-    ncell,
-    period,
-    kernel,
-    h,
-    norm,
-    support,
-    r0,
-    force_d,
-    sound_speed,
-    viscosity,
-    xi,
-    eta2,
-    alpha,
-    force,
-):
+def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, scheme, force):
     """Force of the fluid on each wall particle [N]: minus the mass times the pair
     accelerations that ``fluid_wall_rates`` gives the fluid, gathered by the wall.
 
@@ -418,11 +366,21 @@ def wall_reaction(
     (wall force), so wall particle k feels
     F_k = sum_a m_a [m_k C_ak grad_a W_ak - W_ak psi(s_ak) n_k / sum_k W_ak].
     Used for body probes only; tests check sum_k F_k = -sum_a m_a a_a(walls).
+    ``fluid`` = (x, v, rho, P/rho^2, mass, material, wall_weight); ``cells`` = (cell_of
+    of the walls, cell_start and cell_order of the fluid); the rest as in
+    fluid_wall_rates.
     """
+    xw, vw, rhow, p_over_rho2_w, massw, slip, method, normal, depth, back = wall
+    x, v, rho, p_over_rho2, mass, material, wall_weight = fluid
+    cell_of_w, fcell_start, fcell_order = cells
+    ncell, period = grid
+    kernel, h, norm, support = kern
+    r0, force_d = wall_consts
+    sound_speed, viscosity, mu = mats
+    per_particle = mu.shape[0] > 0
+    xi, eta2, alpha = scheme[0], scheme[1], scheme[2]
     n = xw.shape[0]
     three = len(axes) == 3
-    zlo = -1 if three else 0
-    zhi = 2 if three else 1
     support2 = support * support
     inv_h = 1.0 / h
     for k in prange(n):
@@ -432,69 +390,245 @@ def wall_reaction(
         fx = 0.0
         fy = 0.0
         fz = 0.0
-        for oz in range(zlo, zhi):
-            kz, sz, okz = wrap_cell(cz + oz, ncell[2], period[2])
-            if not okz:
+        for o in range(stencil_size(axes)):
+            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, ncell, period)
+            if not ok:
                 continue
-            for oy in range(-1, 2):
-                ky, sy, oky = wrap_cell(cy + oy, ncell[1], period[1])
-                if not oky:
+            for slot in range(fcell_start[c], fcell_start[c + 1]):
+                i = fcell_order[slot]
+                # r_ak = x_a - x_k, as seen from the fluid particle
+                rx = x[i, 0] - xw[k, 0] - sx
+                ry = x[i, 1] - xw[k, 1] - sy
+                rz = (x[i, 2] - xw[k, 2] - sz) if three else 0.0
+                r2 = rx * rx + ry * ry + rz * rz
+                if r2 >= support2:
                     continue
-                for ox in range(-1, 2):
-                    kx, sx, okx = wrap_cell(cx + ox, ncell[0], period[0])
-                    if not okx:
-                        continue
-                    c = kx + ncell[0] * (ky + ncell[1] * kz)
-                    for slot in range(fcell_start[c], fcell_start[c + 1]):
-                        i = fcell_order[slot]
-                        # r_ak = x_a - x_k, as seen from the fluid particle
-                        rx = x[i, 0] - xw[k, 0] - sx
-                        ry = x[i, 1] - xw[k, 1] - sy
-                        rz = (x[i, 2] - xw[k, 2] - sz) if three else 0.0
-                        r2 = rx * rx + ry * ry + rz * rz
-                        if r2 >= support2:
-                            continue
-                        w, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
-                        mi = material[i]
-                        rhoi = rho[i]
-                        inv = 1.0 / (r2 + eta2)
-                        ux = v[i, 0] - vw[k, 0]
-                        uy = v[i, 1] - vw[k, 1]
-                        uz = (v[i, 2] - vw[k, 2]) if three else 0.0
-                        ur = ux * rx + uy * ry + uz * rz
-                        proj = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz
-                        side, depth_k = wall_side(proj, depth[k], back[k])
-                        dist = side * proj - depth_k
-                        coef, wpsi, _ = fluid_wall_pair(
-                            method[k] == 1,
-                            slip[k] == 0,
-                            p_over_rho2[i],
-                            p_over_rho2_w[k],
-                            rhoi,
-                            rhow[k],
-                            sound_speed[mi],
-                            2.0 * viscosity[mi],
-                            depth_k,
-                            dist,
-                            ur,
-                            inv,
-                            w,
-                            r0,
-                            force_d,
-                            alpha,
-                            xi,
-                            h,
-                        )
-                        if wpsi != 0.0 and wall_weight[i] > 0.0:
-                            share = side * mass[i] * wpsi / wall_weight[i]
-                            fx -= share * normal[k, 0]
-                            fy -= share * normal[k, 1]
-                            fz -= share * nz
-                        g = mass[i] * mk * coef * f
-                        fx += g * rx
-                        fy += g * ry
-                        fz += g * rz
+                w, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
+                mi = material[i]
+                rhoi = rho[i]
+                inv = 1.0 / (r2 + eta2)
+                ux = v[i, 0] - vw[k, 0]
+                uy = v[i, 1] - vw[k, 1]
+                uz = (v[i, 2] - vw[k, 2]) if three else 0.0
+                ur = ux * rx + uy * ry + uz * rz
+                proj = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz
+                side, depth_k = wall_side(proj, depth[k], back[k])
+                dist = side * proj - depth_k
+                coef, wpsi, _ = fluid_wall_pair(
+                    method[k] == DYNAMIC_PARTICLES,
+                    slip[k] == 0,
+                    p_over_rho2[i],
+                    p_over_rho2_w[k],
+                    rhoi,
+                    rhow[k],
+                    sound_speed[mi],
+                    2.0 * (mu[i] if per_particle else viscosity[mi]),
+                    depth_k,
+                    dist,
+                    ur,
+                    inv,
+                    w,
+                    r0,
+                    force_d,
+                    alpha,
+                    xi,
+                    h,
+                )
+                if wpsi != 0.0 and wall_weight[i] > 0.0:
+                    share = side * mass[i] * wpsi / wall_weight[i]
+                    fx -= share * normal[k, 0]
+                    fy -= share * normal[k, 1]
+                    fz -= share * nz
+                g = mass[i] * mk * coef * f
+                fx += g * rx
+                fy += g * ry
+                fz += g * rz
         force[k, 0] = fx
         force[k, 1] = fy
         if three:
             force[k, 2] = fz
+
+
+#: fields of the wall set (x0: reference position for prescribed motion; back: depth
+#: behind the far surface of a thin wall, 0 for one-sided particles)
+WALL_FIELDS = (
+    FieldSpec("x0", vector=True, unit="m"),
+    FieldSpec("normal", vector=True),
+    FieldSpec("normal0", vector=True),
+    FieldSpec("depth", unit="m"),
+    FieldSpec("back", unit="m"),
+    FieldSpec("drho", unit="kg/m^3/s"),
+    FieldSpec("p_over_rho2", unit="Pa m^6/kg^2"),
+    FieldSpec("slip", dtype=np.int64),
+    FieldSpec("method", dtype=np.int64),
+    FieldSpec("force", vector=True, unit="N"),
+)
+
+
+class WallModule(PhysicsModule):
+    """The fluid-wall relation on the seam (physics/module.py): dynamic wall particles'
+    density floor, pressure and continuity, the fluid-wall pass, and the fluid's force
+    on each wall particle for body probes. The loop moves and bins the walls; this
+    module is in the list only when the case has wall particles."""
+
+    name = "walls"
+
+    def __init__(self, config, wall):
+        #: wall particles never change method, so whether any is dynamic is fixed
+        self.dynamic = bool(len(wall)) and bool(np.any(wall["method"] == DYNAMIC_PARTICLES))
+
+    def fields(self):
+        return {"wall": WALL_FIELDS, "fluid": (FieldSpec("wall_weight"),)}
+
+    def integrated(self):
+        return (("wall", "rho", "drho"),) if self.dynamic else ()
+
+    def prepare(self, sim, time):
+        if not self.dynamic:
+            return
+        wall = sim.state.wall
+        mats = sim.config.materials
+        floor_wall_density(wall["rho"], wall["material"], mats.rho0)
+        tait_pressure(
+            wall["rho"],
+            wall["material"],
+            mats.rho0,
+            mats.b_coef,
+            mats.gamma,
+            mats.p_background,
+            wall["p"],
+            wall["p_over_rho2"],
+        )
+
+    def rates(self, sim, time):
+        fluid = sim.state.fluid
+        wall = sim.state.wall
+        if self.dynamic:
+            wall_continuity(
+                sim.axes,
+                (wall["x"], wall["v"]),
+                (fluid["x"], fluid["v"], fluid["mass"]),
+                (sim.wall_cells.cell_of, sim.fluid_cells.cell_start, sim.fluid_cells.cell_order),
+                sim.grid_tuple,
+                sim.config.kern,
+                wall["drho"],
+            )
+        grad_c, kernel_sum, grad_v, _ = sim.fluid_module.gradient_arrays(fluid)
+        self.fluid_wall_pass(
+            sim,
+            fluid["p_over_rho2"],
+            wall["p_over_rho2"],
+            fluid["drho"],
+            fluid["acc"],
+            (grad_c, kernel_sum, grad_v),
+            fluid["wall_weight"],
+            sim.fluid_module.flags,
+        )
+
+    def finish(self, sim):
+        if self.dynamic:
+            # the integrated wall density too, not only the midpoint one of prepare:
+            # else it drifts below rho0 unseen and the wall goes soft (module docstring)
+            wall = sim.state.wall
+            floor_wall_density(wall["rho"], wall["material"], sim.config.materials.rho0)
+
+    def _wall_tuple(self, wall, p_over_rho2_w):
+        return (
+            wall["x"],
+            wall["v"],
+            wall["rho"],
+            p_over_rho2_w,
+            wall["mass"],
+            wall["slip"],
+            wall["method"],
+            wall["normal"],
+            wall["depth"],
+            wall["back"],
+        )
+
+    def _consts(self, sim):
+        cfg = sim.config
+        return (0.5 * cfg.spacing, cfg.wall_force_d), (
+            cfg.materials.sound_speed,
+            cfg.materials.viscosity,
+            sim.fluid_module.particle_viscosity(sim.state.fluid),
+        )
+
+    def fluid_wall_pass(
+        self, sim, p_over_rho2, p_over_rho2_w, drho, acc, shift_out, wall_weight, flags
+    ) -> None:
+        """fluid_wall_rates on the current cell lists, into the given arrays;
+        ``shift_out`` = (grad_c, kernel_sum, grad_v), ``flags`` = (shifting, velocity
+        gradient)."""
+        cfg = sim.config
+        fluid = sim.state.fluid
+        wall = sim.state.wall
+        near = np.flatnonzero(sim.wall_near[sim.fluid_cells.cell_of])
+        wall_consts, mats = self._consts(sim)
+        fluid_wall_rates(
+            sim.axes,
+            (fluid["x"], fluid["v"], fluid["rho"], p_over_rho2, fluid["material"]),
+            self._wall_tuple(wall, p_over_rho2_w),
+            (sim.wall_cells.cell_start, sim.wall_cells.cell_order, near, sim.fluid_cells.cell_of),
+            sim.grid_tuple,
+            cfg.kern,
+            wall_consts,
+            mats,
+            cfg.scheme,
+            flags,
+            (drho, acc, wall_weight),
+            shift_out,
+        )
+
+    def wall_forces(self, sim) -> None:
+        """The fluid's force on every wall particle, ``wall["force"]`` [N], at the
+        current positions and velocities (the loop has binned both sets).
+
+        Works on scratch arrays: the rates, densities and pressures the next step
+        starts from are left untouched, so output never changes the run.
+        """
+        cfg = sim.config
+        fluid = sim.state.fluid
+        wall = sim.state.wall
+        mats = cfg.materials
+        pressures = []
+        for ps in (fluid, wall):
+            p = np.empty(len(ps))
+            pr = np.empty(len(ps))
+            tait_pressure(
+                ps["rho"],
+                ps["material"],
+                mats.rho0,
+                mats.b_coef,
+                mats.gamma,
+                mats.p_background,
+                p,
+                pr,
+            )
+            pressures.append(pr)
+        pr_f, pr_w = pressures
+        weight = np.zeros(len(fluid))
+        dim = cfg.dim
+        self.fluid_wall_pass(
+            sim,
+            pr_f,
+            pr_w,
+            np.zeros(len(fluid)),
+            np.zeros((len(fluid), dim)),
+            (np.zeros((0, dim)), np.zeros(0), np.zeros((0, dim, dim))),
+            weight,
+            (False, False),
+        )
+        wall_consts, mats_t = self._consts(sim)
+        wall_reaction(
+            sim.axes,
+            self._wall_tuple(wall, pr_w),
+            (fluid["x"], fluid["v"], fluid["rho"], pr_f, fluid["mass"], fluid["material"], weight),
+            (sim.wall_cells.cell_of, sim.fluid_cells.cell_start, sim.fluid_cells.cell_order),
+            sim.grid_tuple,
+            cfg.kern,
+            wall_consts,
+            mats_t,
+            cfg.scheme,
+            wall["force"],
+        )

@@ -44,11 +44,16 @@ in r_ab; the density form with rho0 g . r_ab would diffuse the curvature of the 
 profile and drift the pressure of a resting column by a few per cent per second.
 """
 
+import math
+
 import numpy as np
 from numba import njit, prange
 
 from sphcli.physics.kernels import kernel_wf
-from sphcli.physics.pairs import cell_coords, wrap_cell
+from sphcli.physics.module import FieldSpec, PhysicsModule
+from sphcli.physics.pairs import cell_coords, neighbour_cell, stencil_size
+from sphcli.physics.shifting import SURFACE_KERNEL_SUM, apply_shifting, shifting_coefficient
+from sphcli.physics.timestep import max_norms, stable_dt_limit
 
 
 def viscous_xi(dim: int) -> float:
@@ -77,55 +82,50 @@ def tait_pressure(rho, material, rho0, b_coef, gamma, p_background, p, p_over_rh
 
 @njit(parallel=True, fastmath=True, cache=True)
 def fluid_fluid_rates(
-    axes,
-    x,
-    v,
-    rho,
-    p,
-    p_over_rho2,
-    mass,
-    material,
-    cell_of,
-    cell_start,
-    cell_order,
-    ncell,
-    period,
-    kernel,
-    h,
-    norm,
-    support,
-    rho0,
-    sound_speed,
-    visc_pair,
-    xi,
-    eta2,
-    alpha,
-    delta,
-    gravity,
-    shifting,
-    spacing,
-    drho,
-    acc,
-    grad_c,
-    kernel_sum,
-    grad_v,
-    grad_rho,
+    axes, fluid, cells, grid, kern, mats, scheme, gravity, flags, out, shift_out, heat, dH
 ):
     """Fused fluid-fluid pass: continuity, delta-SPH, pressure, Cleary and artificial
-    viscosity; overwrites ``drho`` and ``acc`` (gravity included). When ``shifting``,
-    also the shifting gradient sum_b V_b [1 + 0.2 (W_ab / W(spacing))^4] grad_a W_ab, the
-    kernel sum sum_b V_b W_ab (self included), and the gradients
-    (grad v_a)_kl = sum_b V_b (v_b - v_a)_k (grad_a W_ab)_l and grad rho_a likewise
-    (``grad_c``, ``kernel_sum``, ``grad_v``, ``grad_rho``; see physics/shifting.py).
-    ``axes``: see physics/pairs.py. Terms whose coefficient is zero (delta, every
-    viscosity) are skipped."""
+    viscosity; overwrites ``drho`` and ``acc`` (gravity included).
+
+    Arguments (tuples built once, physics/pairs.py): ``fluid`` = (x, v, rho, p, P/rho^2,
+    mass, material); ``cells`` = (cell_of, cell_start, cell_order) of the fluid;
+    ``grid`` = (ncell, period); ``kern`` = (kernel, h, norm, support); ``mats`` =
+    (rho0, c_s, pair viscosity 4 mu_a mu_b / (mu_a + mu_b) per material pair, mu per
+    particle): when the last is not empty (viscosity laws, physics/rheology.py) the pair
+    viscosity is 4 mu_a mu_b / (mu_a + mu_b) of the particles' own viscosities;
+    ``scheme`` = (xi, eta^2, alpha, delta, spacing); ``flags`` = (shifting, velocity
+    gradient); ``out`` = (drho, acc).
+
+    ``shift_out`` = (grad_c, kernel_sum, grad_v, grad_rho). With the velocity-gradient
+    flag (or shifting) the pass fills (grad v_a)_kl = sum_b V_b (v_b - v_a)_k
+    (grad_a W_ab)_l; with shifting also the shifting gradient
+    sum_b V_b [1 + 0.2 (W_ab / W(spacing))^4] grad_a W_ab, the kernel sum
+    sum_b V_b W_ab (self included) and grad rho_a like grad v (physics/shifting.py).
+    Terms whose coefficient is zero (delta, every viscosity) are skipped.
+
+    ``heat`` = (T, k) per particle, or empty arrays when heat is off: the fluid-fluid
+    conduction of physics/thermal.py, fused here because it shares the neighbour loop
+    (a separate pass cost 40 % of the step of benchmark case h, the fused term 7 %);
+    overwrites ``dH`` = dH/dt [W/kg] (its own argument: see physics/pairs.py on
+    tuples of outputs)."""
+    x, v, rho, p, p_over_rho2, mass, material = fluid
+    cell_of, cell_start, cell_order = cells
+    ncell, period = grid
+    kernel, h, norm, support = kern
+    rho0, sound_speed, visc_pair, mu = mats
+    shifting, velocity_gradient = flags
+    gradients = shifting or velocity_gradient
+    per_particle = mu.shape[0] > 0
+    xi, eta2, alpha, delta, spacing = scheme
+    drho, acc = out
+    grad_c, kernel_sum, grad_v, grad_rho = shift_out
+    temperature, conductivity = heat
+    has_heat = temperature.shape[0] > 0
     n = x.shape[0]
     three = len(axes) == 3
-    zlo = -1 if three else 0
-    zhi = 2 if three else 1
     support2 = support * support
     w_self, _ = kernel_wf(kernel, 0.0, norm, h)
-    viscous = xi * np.abs(visc_pair).max() > 0.0
+    viscous = per_particle or xi * np.abs(visc_pair).max() > 0.0
     diffusive = delta > 0.0
     inv_h = 1.0 / h
     w_dx, _ = kernel_wf(kernel, spacing / h, norm, h)
@@ -136,6 +136,10 @@ def fluid_fluid_rates(
         pri = p_over_rho2[i]
         pi_ = p[i]
         ci = sound_speed[mi]
+        mui = mu[i] if per_particle else 0.0
+        temp_i = temperature[i] if has_heat else 0.0
+        cond_i = conductivity[i] if has_heat else 0.0
+        heat_sum = 0.0
         xi0 = x[i, 0]
         xi1 = x[i, 1]
         xi2 = x[i, 2] if three else 0.0
@@ -164,102 +168,240 @@ def fluid_fluid_rates(
         g20 = 0.0
         g21 = 0.0
         g22 = 0.0
-        for oz in range(zlo, zhi):
-            kz, sz, okz = wrap_cell(cz + oz, ncell[2], period[2])
-            if not okz:
+        for o in range(stencil_size(axes)):
+            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, ncell, period)
+            if not ok:
                 continue
-            for oy in range(-1, 2):
-                ky, sy, oky = wrap_cell(cy + oy, ncell[1], period[1])
-                if not oky:
+            for s in range(cell_start[c], cell_start[c + 1]):
+                j = cell_order[s]
+                if j == i:
                     continue
-                for ox in range(-1, 2):
-                    kx, sx, okx = wrap_cell(cx + ox, ncell[0], period[0])
-                    if not okx:
-                        continue
-                    c = kx + ncell[0] * (ky + ncell[1] * kz)
-                    for s in range(cell_start[c], cell_start[c + 1]):
-                        j = cell_order[s]
-                        if j == i:
-                            continue
-                        rx = xi0 - x[j, 0] + sx
-                        ry = xi1 - x[j, 1] + sy
-                        rz = (xi2 - x[j, 2] + sz) if three else 0.0
-                        r2 = rx * rx + ry * ry + rz * rz
-                        if r2 >= support2:
-                            continue
-                        w, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
-                        mj = mass[j]
-                        rhoj = rho[j]
-                        ux = vi0 - v[j, 0]
-                        uy = vi1 - v[j, 1]
-                        uz = (vi2 - v[j, 2]) if three else 0.0
-                        ur = ux * rx + uy * ry + uz * rz
-                        inv = 1.0 / (r2 + eta2)
-                        dr += mj * ur * f
-                        if diffusive:
-                            # delta-SPH with the hydrostatic part removed
-                            grh = gravity[0] * rx + gravity[1] * ry + gravity[2] * rz
-                            psi = (2.0 * (pi_ - p[j]) - (rhoi + rhoj) * grh) * inv_c2
-                            dr += diff * (mj / rhoj) * psi * r2 * f * inv
-                        if shifting:
-                            vj = mj / rhoj
-                            ks += vj * w
-                            gx = vj * f * rx
-                            gy = vj * f * ry
-                            gz = vj * f * rz
-                            rr = w / w_dx
-                            anti = 1.0 + 0.2 * rr * rr * rr * rr
-                            gcx += anti * gx
-                            gcy += anti * gy
-                            gcz += anti * gz
-                            drj = rhoj - rhoi
-                            grx += drj * gx
-                            gry += drj * gy
-                            grz += drj * gz
-                            # ux = v_a - v_b, so v_b - v_a = -u
-                            g00 -= ux * gx
-                            g01 -= ux * gy
-                            g02 -= ux * gz
-                            g10 -= uy * gx
-                            g11 -= uy * gy
-                            g12 -= uy * gz
-                            g20 -= uz * gx
-                            g21 -= uz * gy
-                            g22 -= uz * gz
-                        # pressure, artificial and Cleary viscosity
-                        coef = pri + p_over_rho2[j]
-                        # approaching pairs only, written without a branch: in a developed
-                        # flow the sign of ur is random, and the mispredicted jump cost 26 %
-                        # of this pass (benchmark case a after 700 steps)
-                        cbar = 0.5 * (ci + sound_speed[material[j]])
-                        coef -= alpha * cbar * h * min(ur, 0.0) * inv * 2.0 / (rhoi + rhoj)
-                        if viscous:
-                            mu2 = visc_pair[mi, material[j]]
-                            coef -= xi * mu2 / (rhoi * rhoj) * ur * inv
-                        g = mj * coef * f
-                        ax -= g * rx
-                        ay -= g * ry
-                        az -= g * rz
+                rx = xi0 - x[j, 0] + sx
+                ry = xi1 - x[j, 1] + sy
+                rz = (xi2 - x[j, 2] + sz) if three else 0.0
+                r2 = rx * rx + ry * ry + rz * rz
+                if r2 >= support2:
+                    continue
+                w, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
+                mj = mass[j]
+                rhoj = rho[j]
+                ux = vi0 - v[j, 0]
+                uy = vi1 - v[j, 1]
+                uz = (vi2 - v[j, 2]) if three else 0.0
+                ur = ux * rx + uy * ry + uz * rz
+                inv = 1.0 / (r2 + eta2)
+                dr += mj * ur * f
+                if diffusive:
+                    # delta-SPH with the hydrostatic part removed
+                    grh = gravity[0] * rx + gravity[1] * ry + gravity[2] * rz
+                    psi = (2.0 * (pi_ - p[j]) - (rhoi + rhoj) * grh) * inv_c2
+                    dr += diff * (mj / rhoj) * psi * r2 * f * inv
+                if gradients:
+                    vj = mj / rhoj
+                    gx = vj * f * rx
+                    gy = vj * f * ry
+                    gz = vj * f * rz
+                    # ux = v_a - v_b, so v_b - v_a = -u
+                    g00 -= ux * gx
+                    g01 -= ux * gy
+                    g02 -= ux * gz
+                    g10 -= uy * gx
+                    g11 -= uy * gy
+                    g12 -= uy * gz
+                    g20 -= uz * gx
+                    g21 -= uz * gy
+                    g22 -= uz * gz
+                    if shifting:
+                        ks += vj * w
+                        rr = w / w_dx
+                        anti = 1.0 + 0.2 * rr * rr * rr * rr
+                        gcx += anti * gx
+                        gcy += anti * gy
+                        gcz += anti * gz
+                        drj = rhoj - rhoi
+                        grx += drj * gx
+                        gry += drj * gy
+                        grz += drj * gz
+                if has_heat:
+                    # Cleary & Monaghan (1999); 0 when either particle has k = 0
+                    cond_j = conductivity[j]
+                    cond_ij = 4.0 * cond_i * cond_j / max(cond_i + cond_j, 1e-300)
+                    heat_sum += mj / rhoj * cond_ij * (temp_i - temperature[j]) * f * r2 * inv
+                # pressure, artificial and Cleary viscosity
+                coef = pri + p_over_rho2[j]
+                # approaching pairs only, written without a branch: in a developed
+                # flow the sign of ur is random, and the mispredicted jump cost 26 %
+                # of this pass (benchmark case a after 700 steps)
+                cbar = 0.5 * (ci + sound_speed[material[j]])
+                coef -= alpha * cbar * h * min(ur, 0.0) * inv * 2.0 / (rhoi + rhoj)
+                if viscous:
+                    if per_particle:
+                        # the seed's harmonic mean of the particles' own viscosities
+                        mu2 = 4.0 * mui * mu[j] / max(mui + mu[j], 1e-300)
+                    else:
+                        mu2 = visc_pair[mi, material[j]]
+                    coef -= xi * mu2 / (rhoi * rhoj) * ur * inv
+                g = mj * coef * f
+                ax -= g * rx
+                ay -= g * ry
+                az -= g * rz
         drho[i] = dr
+        if has_heat:
+            dH[i] = heat_sum / rhoi
         acc[i, 0] = ax
         acc[i, 1] = ay
         if three:
             acc[i, 2] = az
+        if gradients:
+            grad_v[i, 0, 0] = g00
+            grad_v[i, 0, 1] = g01
+            grad_v[i, 1, 0] = g10
+            grad_v[i, 1, 1] = g11
+            if three:
+                grad_v[i, 0, 2] = g02
+                grad_v[i, 1, 2] = g12
+                grad_v[i, 2, 0] = g20
+                grad_v[i, 2, 1] = g21
+                grad_v[i, 2, 2] = g22
         if shifting:
             kernel_sum[i] = ks + mass[i] / rhoi * w_self
             grad_c[i, 0] = gcx
             grad_c[i, 1] = gcy
             grad_rho[i, 0] = grx
             grad_rho[i, 1] = gry
-            grad_v[i, 0, 0] = g00
-            grad_v[i, 0, 1] = g01
-            grad_v[i, 1, 0] = g10
-            grad_v[i, 1, 1] = g11
             if three:
                 grad_c[i, 2] = gcz
                 grad_rho[i, 2] = grz
-                grad_v[i, 0, 2] = g02
-                grad_v[i, 1, 2] = g12
-                grad_v[i, 2, 0] = g20
-                grad_v[i, 2, 1] = g21
-                grad_v[i, 2, 2] = g22
+
+
+class FluidModule(PhysicsModule):
+    """The weakly compressible fluid on the seam (physics/module.py): Tait pressure
+    before the pass, the fused fluid-fluid pass, particle shifting after the step, and
+    the acoustic, force and viscous step limits (physics/timestep.py). With viscosity
+    laws (``config.rheology``, physics/rheology.py) the pass takes the per-particle
+    viscosity and fills the velocity gradient that the laws' shear rate comes from; the
+    viscous step limit is then the rheology module's."""
+
+    name = "fluid"
+
+    def __init__(self, config):
+        self.shifting = config.shifting > 0.0
+        self.rheology = config.rheology is not None
+        #: heat on: the fluid-fluid conduction runs in this pass (physics/thermal.py)
+        self.heat = config.heat is not None
+        #: (shifting, velocity gradient) flags of the pair passes
+        self.flags = (self.shifting, self.rheology)
+        dim = config.dim
+        self._empty = (np.zeros((0, dim)), np.zeros(0), np.zeros((0, dim, dim)), np.zeros((0, dim)))
+
+    def fields(self):
+        specs = (
+            FieldSpec("acc", vector=True, unit="m/s^2"),
+            FieldSpec("drho", unit="kg/m^3/s"),
+            FieldSpec("p_over_rho2", unit="Pa m^6/kg^2"),
+        )
+        if self.shifting or self.rheology:
+            specs += (FieldSpec("grad_v", tensor=True, unit="1/s"),)
+        if self.shifting:
+            specs += (
+                FieldSpec("grad_c", vector=True, unit="1/m"),
+                FieldSpec("kernel_sum"),
+                FieldSpec("grad_rho", vector=True, unit="kg/m^4"),
+            )
+        return {"fluid": specs}
+
+    def integrated(self):
+        return (("fluid", "rho", "drho"),)
+
+    def gradient_arrays(self, fluid):
+        """(grad_c, kernel_sum, grad_v, grad_rho) the pair passes fill; empty
+        placeholders for those the flags leave out."""
+        grad_c, kernel_sum, grad_v, grad_rho = self._empty
+        if self.shifting:
+            grad_c, kernel_sum, grad_rho = fluid["grad_c"], fluid["kernel_sum"], fluid["grad_rho"]
+        if self.shifting or self.rheology:
+            grad_v = fluid["grad_v"]
+        return grad_c, kernel_sum, grad_v, grad_rho
+
+    def particle_viscosity(self, fluid):
+        """The per-particle viscosity [Pa s] with viscosity laws, else an empty array."""
+        return fluid["viscosity"] if self.rheology else self._empty[1]
+
+    def prepare(self, sim, time):
+        fluid = sim.state.fluid
+        mats = sim.config.materials
+        tait_pressure(
+            fluid["rho"],
+            fluid["material"],
+            mats.rho0,
+            mats.b_coef,
+            mats.gamma,
+            mats.p_background,
+            fluid["p"],
+            fluid["p_over_rho2"],
+        )
+
+    def rates(self, sim, time):
+        cfg = sim.config
+        fluid = sim.state.fluid
+        mats = cfg.materials
+        cells = sim.fluid_cells
+        fluid_fluid_rates(
+            sim.axes,
+            (
+                fluid["x"],
+                fluid["v"],
+                fluid["rho"],
+                fluid["p"],
+                fluid["p_over_rho2"],
+                fluid["mass"],
+                fluid["material"],
+            ),
+            (cells.cell_of, cells.cell_start, cells.cell_order),
+            sim.grid_tuple,
+            cfg.kern,
+            (mats.rho0, mats.sound_speed, mats.visc_pair, self.particle_viscosity(fluid)),
+            cfg.scheme,
+            cfg.gravity_at(time),
+            self.flags,
+            (fluid["drho"], fluid["acc"]),
+            self.gradient_arrays(fluid),
+            *self.heat_arrays(fluid),
+        )
+
+    def heat_arrays(self, fluid):
+        """((T, k), dH/dt) for the fused conduction term, or empty arrays without heat."""
+        if self.heat:
+            return (fluid["temperature"], fluid["conductivity"]), fluid["denthalpy"]
+        empty = self._empty[1]
+        return (empty, empty), empty
+
+    def finish(self, sim):
+        if not self.shifting:
+            return
+        fluid = sim.state.fluid
+        if not len(fluid):
+            return
+        vmax, _, _ = max_norms(fluid["v"], fluid["acc"])
+        coef = shifting_coefficient(sim.config.shifting, sim.config.h, vmax, sim.state.dt)
+        apply_shifting(
+            fluid["x"],
+            fluid["v"],
+            fluid["rho"],
+            fluid["grad_c"],
+            fluid["grad_v"],
+            fluid["grad_rho"],
+            fluid["kernel_sum"],
+            coef,
+            SURFACE_KERNEL_SUM,
+        )
+        sim.remove_exits()
+
+    def dt_limit(self, sim):
+        cfg = sim.config
+        fluid = sim.state.fluid
+        if not len(fluid):
+            return math.inf
+        vmax, amax, _ = max_norms(fluid["v"], fluid["acc"])
+        nu_max = 0.0 if self.rheology else cfg.nu_max
+        return stable_dt_limit(cfg.h, cfg.c_max, nu_max, vmax, amax)

@@ -21,7 +21,7 @@ class MaterialTable:
     rho0: np.ndarray  # rest density [kg/m^3]
     sound_speed: np.ndarray  # c_s [m/s]
     gamma: np.ndarray  # Tait exponent [-]
-    viscosity: np.ndarray  # dynamic viscosity mu [Pa s]
+    viscosity: np.ndarray  # dynamic viscosity mu [Pa s]; 0 for a viscosity law (rheology)
     p_background: np.ndarray  # background pressure [Pa]
 
     b_coef: np.ndarray = field(init=False)  # Tait P0 = rho0 c_s^2 / gamma [Pa]
@@ -98,6 +98,13 @@ class SolverConfig:
     inlets: list = field(default_factory=list)  # solver.inlets.InletSource
     outlets: list = field(default_factory=list)  # solver.outlets.OutletSink
     body_names: list[str] = field(default_factory=list)
+    #: physics beyond the fluid and walls: callables (config, state) -> PhysicsModule
+    #: (physics/module.py), in the order their stages run
+    extra_modules: list = field(default_factory=list)
+    #: physics/thermal.HeatConfig when a material carries heat, else None
+    heat: object = None
+    #: physics/rheology.ViscosityTable when a material has a viscosity law, else None
+    rheology: object = None
 
     def gravity_at(self, t: float) -> np.ndarray:
         """Gravity at time t, ramped in smoothly over ``gravity_ramp`` seconds:
@@ -105,6 +112,16 @@ class SolverConfig:
         if self.gravity_ramp <= 0.0 or t >= self.gravity_ramp:
             return self.gravity
         return self.gravity * 0.5 * (np.sin(np.pi * (t / self.gravity_ramp - 0.5)) + 1.0)
+
+    @property
+    def kern(self) -> tuple[int, float, float, float]:
+        """(kernel id, h, sigma_d / h^d, support) for the pair kernels (physics/pairs.py)."""
+        return (self.kernel, self.h, self.norm, self.support)
+
+    @property
+    def scheme(self) -> tuple[float, float, float, float, float]:
+        """(xi, eta^2, alpha, delta, spacing) for the fluid pair kernels."""
+        return (self.xi, self.eta2, self.alpha, self.delta, self.spacing)
 
     @property
     def nu_max(self) -> float:

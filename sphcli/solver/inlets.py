@@ -17,7 +17,7 @@ body index ``n_bodies + inlet index``. The running distances are part of the sta
 (particles), ``inflow_mass`` and ``inflow_mass.<material>`` [kg].
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -39,6 +39,8 @@ class InletSource:
     stop: float
     buffer: float  # length of the velocity-imposed zone [m]
     material_name: str = ""
+    #: values of module fields its particles start with (heat: enthalpy, temperature, ...)
+    fields: dict = field(default_factory=dict)
 
     @property
     def key(self) -> str:
@@ -79,6 +81,7 @@ def emit(
                     "material": np.full(m, src.material),
                     "body": np.full(m, src.body),
                     "id": first + np.arange(m),
+                    **{key: np.full(m, value) for key, value in src.fields.items()},
                 }
             )
             state.counters["next_id"] = first + m

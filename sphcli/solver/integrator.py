@@ -17,12 +17,10 @@ Seen in the 2D hydrostatic tank with wall-force walls: the leapfrog, whose equat
 state sees the Euler-predicted rho*, grows a near-wall oscillation at cfl = 0.25 that
 is gone at cfl = 0.1; the predictor-corrector is stable at 0.25, hence the default.
 
-Time step (Monaghan 1992; Morris et al. 1997 for the viscous limit):
-    dt = cfl * min( h / (c_max + |v|_max),  0.5 h^2 / nu_max,  sqrt(h / |a|_max) )
-capped by ``dt_max``. The factor 0.5 makes cfl = 0.25 give Morris' 0.125 h^2 / nu.
+The time step is cfl times the smallest step limit of the physics modules
+(physics/module.py; the fluid's in physics/timestep.py).
 """
 
-import numpy as np
 from numba import njit, prange
 
 
@@ -67,38 +65,3 @@ def extrapolate(y, y0):
     flat0 = y0.reshape(-1)
     for i in prange(flat.shape[0]):
         flat[i] = 2.0 * flat[i] - flat0[i]
-
-
-@njit(cache=True)
-def max_norms(v, acc):
-    """(max |v|, max |a|) over particles; also False when any value is not finite."""
-    n, dim = v.shape
-    vmax = 0.0
-    amax = 0.0
-    finite = True
-    for i in range(n):
-        sv = 0.0
-        sa = 0.0
-        for d in range(dim):
-            sv += v[i, d] * v[i, d]
-            sa += acc[i, d] * acc[i, d]
-        if not (np.isfinite(sv) and np.isfinite(sa)):
-            finite = False
-        if sv > vmax:
-            vmax = sv
-        if sa > amax:
-            amax = sa
-    return np.sqrt(vmax), np.sqrt(amax), finite
-
-
-def stable_dt(h, c_max, nu_max, vmax, amax, cfl, dt_max):
-    """The adaptive time step of the module docstring [s]."""
-    limit = h / (c_max + vmax)
-    if nu_max > 0.0:
-        limit = min(limit, h * h / (6.0 * nu_max))
-    if amax > 0.0:
-        limit = min(limit, np.sqrt(h / amax))
-    dt = cfl * limit
-    if dt_max is not None:
-        dt = min(dt, dt_max)
-    return dt

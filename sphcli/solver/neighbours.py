@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit, prange
 
-from sphcli.physics.pairs import wrap_cell
+from sphcli.physics.pairs import cell_coords, neighbour_cell
 
 
 @dataclass
@@ -129,29 +129,15 @@ class CellList:
 def _mark_neighbourhoods(cell_start, ncell, period, out):
     """out[c] = 1 for every cell c within one cell (wrapped on periodic axes) of a
     cell that holds a particle."""
-    three = ncell[2] > 1
-    zlo = -1 if three else 0
-    zhi = 2 if three else 1
-    nx = ncell[0]
-    ny = ncell[1]
+    stencil = 27 if ncell[2] > 1 else 9
     for c in range(cell_start.shape[0] - 1):
         if cell_start[c + 1] == cell_start[c]:
             continue
-        cx = c % nx
-        cy = (c // nx) % ny
-        cz = c // (nx * ny)
-        for oz in range(zlo, zhi):
-            kz, _, okz = wrap_cell(cz + oz, ncell[2], period[2])
-            if not okz:
-                continue
-            for oy in range(-1, 2):
-                ky, _, oky = wrap_cell(cy + oy, ny, period[1])
-                if not oky:
-                    continue
-                for ox in range(-1, 2):
-                    kx, _, okx = wrap_cell(cx + ox, nx, period[0])
-                    if okx:
-                        out[kx + nx * (ky + ny * kz)] = 1
+        cx, cy, cz = cell_coords(c, ncell)
+        for o in range(stencil):
+            k, _, _, _, ok = neighbour_cell(o, cx, cy, cz, ncell, period)
+            if ok:
+                out[k] = 1
 
 
 @njit(parallel=True, cache=True)

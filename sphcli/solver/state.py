@@ -20,25 +20,15 @@ body   (n,)         index of the case body the particle came from (int64)
 id     (n,)         unique particle id, stable across reordering (int64)
 ====== ============ =======================================================
 
-Physics modules declare further fields (``FieldSpec``); the state allocates the
-union, so checkpoints and frames need no per-physics code.
+Physics modules declare further fields (``FieldSpec``, physics/module.py); the state
+allocates the union, so checkpoints and frames need no per-physics code.
 """
 
 from dataclasses import dataclass, field
 
 import numpy as np
 
-
-@dataclass(frozen=True)
-class FieldSpec:
-    """A per-particle array a module needs: a scalar, a ``vector`` (dim components) or a
-    ``tensor`` (dim x dim components)."""
-
-    name: str
-    vector: bool = False
-    dtype: type = np.float64
-    tensor: bool = False
-
+from sphcli.physics.module import FieldSpec
 
 BASE_FIELDS = (
     FieldSpec("x", vector=True),
@@ -94,6 +84,10 @@ class ParticleSet:
 
     def __contains__(self, key: str) -> bool:
         return key in self.arrays
+
+    def get(self, key: str, default: np.ndarray | None = None) -> np.ndarray | None:
+        """The array ``key``, or ``default`` when the set has no such field."""
+        return self.arrays.get(key, default)
 
     def take(self, index: np.ndarray) -> None:
         """Keep (and order) the particles ``index`` selects: a permutation or a mask."""

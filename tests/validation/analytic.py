@@ -1,12 +1,17 @@
 """Reference solutions and digitised data for the validation benchmarks.
 
 Every formula and table is the one written in ``/work/shared/VALIDATION.md`` (section
-numbers below); ``test_analytic.py`` checks the series against its worked values.
+numbers below); ``test_analytic.py`` checks the series against its worked values, and
+``tests/unit/test_analytic_heat_rheology.py`` the heat-conduction, Stefan and
+non-Newtonian channel solutions of section 6 and the rheology block.
 """
 
 import math
 
 import numpy as np
+from scipy.integrate import quad
+from scipy.optimize import brentq
+from scipy.special import erf, erfc, erfcx
 
 # ---------------------------------------------------------------------------- section 3
 
@@ -162,3 +167,186 @@ SPHERIC2_SUMMARY = {
 SPHERIC2_P1_MAX_10MS = 10.1e3
 #: H4: initial height, and heights at t = 1, 2, 3 s [m]
 SPHERIC2_H4 = {0.0: 0.548, 1.0: 0.426, 2.0: 0.279, 3.0: 0.130}
+
+
+# ---------------------------------------------------------------------------- section 6
+# Heat conduction and solidification (VALIDATION.md 6a-6c; Carslaw & Jaeger, Conduction
+# of Heat in Solids, 2nd ed. 1959, ch. 2 and ch. 11).
+
+
+def slabs_contact_temperature(x, t, T1, T2, k1, k2, rhoc1, rhoc2) -> np.ndarray:
+    """Two semi-infinite media touching at x = 0 at t = 0 [K] (VALIDATION.md 6a): medium 1
+    (x < 0) at T1, medium 2 (x > 0) at T2, conductivities k [W/m/K], rho c [J/m^3/K].
+
+    e = sqrt(k rho c), alpha = k / (rho c), T_i = (e1 T1 + e2 T2) / (e1 + e2) (constant):
+    x < 0: T = T_i + (T1 - T_i) erf(|x| / (2 sqrt(alpha1 t)))
+    x > 0: T = T_i + (T2 - T_i) erf(x / (2 sqrt(alpha2 t))),       t > 0 [s], x [m].
+    """
+    if not t > 0.0:
+        raise ValueError(f"t must be > 0, got {t}")
+    x = np.asarray(x, dtype=float)
+    e1, e2 = math.sqrt(k1 * rhoc1), math.sqrt(k2 * rhoc2)
+    ti = (e1 * T1 + e2 * T2) / (e1 + e2)
+    a1, a2 = k1 / rhoc1, k2 / rhoc2
+    left = ti + (T1 - ti) * erf(np.abs(x) / (2.0 * math.sqrt(a1 * t)))
+    right = ti + (T2 - ti) * erf(np.abs(x) / (2.0 * math.sqrt(a2 * t)))
+    return np.where(x < 0.0, left, right)
+
+
+def held_wall_temperature(x, t, Tw, T0, alpha) -> np.ndarray:
+    """Semi-infinite body x >= 0 at T0 whose face x = 0 is held at Tw from t = 0 [K]:
+
+    T = T0 + (Tw - T0) erfc(x / (2 sqrt(alpha t))),   alpha [m^2/s], t > 0 [s]
+
+    (Carslaw & Jaeger 1959, ch. 2); the wall heat flux is
+    k (Tw - T0) / sqrt(pi alpha t).
+    """
+    if not t > 0.0:
+        raise ValueError(f"t must be > 0, got {t}")
+    x = np.asarray(x, dtype=float)
+    return T0 + (Tw - T0) * erfc(x / (2.0 * math.sqrt(alpha * t)))
+
+
+def _bracket_root(f, lo: float, hi: float) -> float:
+    """brentq of f on [lo, hi], hi doubled until f changes sign."""
+    flo = f(lo)
+    while np.sign(f(hi)) == np.sign(flo):
+        hi *= 2.0
+        if hi > 1e3:
+            raise ValueError("no root bracketed below 1e3")
+    return float(brentq(f, lo, hi, xtol=1e-15, rtol=1e-15, maxiter=200))
+
+
+def stefan_lambda(St: float) -> float:
+    """Root lambda of lambda e^{lambda^2} erf(lambda) = St / sqrt(pi), St > 0
+    (one-phase Stefan problem, VALIDATION.md 6b; small St: lambda ~ sqrt(St / 2))."""
+    if not St > 0.0:
+        raise ValueError(f"the Stefan number must be > 0, got {St}")
+    target = St / math.sqrt(math.pi)
+    return _bracket_root(lambda lam: lam * math.exp(lam * lam) * erf(lam) - target, 0.0, 1.0)
+
+
+def stefan_front(t, St: float, alpha_l: float) -> np.ndarray:
+    """Melting front s(t) = 2 lambda sqrt(alpha_l t) [m] of the one-phase Stefan problem
+    (VALIDATION.md 6b), St = c_l (T_w - T_m) / L_f, alpha_l [m^2/s], t [s]."""
+    return 2.0 * stefan_lambda(St) * np.sqrt(alpha_l * np.asarray(t, dtype=float))
+
+
+def stefan_temperature(x, t, Tw, Tm, St: float, alpha_l: float) -> np.ndarray:
+    """One-phase Stefan temperature [K]: wall x = 0 held at Tw > Tm, solid at Tm:
+
+    T = Tw - (Tw - Tm) erf(x / (2 sqrt(alpha_l t))) / erf(lambda)   for 0 <= x < s(t),
+    T = Tm beyond the front s(t) = 2 lambda sqrt(alpha_l t)           (VALIDATION.md 6b).
+    """
+    if not t > 0.0:
+        raise ValueError(f"t must be > 0, got {t}")
+    x = np.asarray(x, dtype=float)
+    lam = stefan_lambda(St)
+    eta = x / (2.0 * math.sqrt(alpha_l * t))
+    return np.where(eta < lam, Tw - (Tw - Tm) * erf(eta) / math.erf(lam), Tm)
+
+
+def neumann_lambda(k_s, k_l, c_s, c_l, rho, L, Tw, Tm, Ti) -> float:
+    """Root lambda of the two-phase Neumann problem (solidification from a wall at
+    Tw < Tm into liquid at Ti >= Tm, equal densities rho; VALIDATION.md 6c):
+
+    e^{-lambda^2} / erf(lambda)
+      - (k_l / k_s) nu (Ti - Tm) / (Tm - Tw) e^{-nu^2 lambda^2} / erfc(nu lambda)
+      = lambda sqrt(pi) / St_s,
+
+    nu = sqrt(alpha_s / alpha_l), St_s = c_s (Tm - Tw) / L, alpha = k / (rho c).
+    The left side falls monotonically from +inf, so the root is unique; e^{-y^2}/erfc(y)
+    is evaluated as 1 / erfcx(y) to stay finite for large nu lambda.
+    """
+    if not Tw < Tm <= Ti:
+        raise ValueError(f"need Tw < Tm <= Ti, got {Tw}, {Tm}, {Ti}")
+    nu = math.sqrt((k_s / (rho * c_s)) / (k_l / (rho * c_l)))
+    st = c_s * (Tm - Tw) / L
+    b = (k_l / k_s) * nu * (Ti - Tm) / (Tm - Tw)
+
+    def f(lam):
+        return math.exp(-lam * lam) / erf(lam) - b / erfcx(nu * lam) - lam * math.sqrt(math.pi) / st
+
+    return _bracket_root(f, 1e-12, 1.0)
+
+
+def neumann_front(t, k_s, k_l, c_s, c_l, rho, L, Tw, Tm, Ti) -> np.ndarray:
+    """Solidification front s(t) = 2 lambda sqrt(alpha_s t) [m] (VALIDATION.md 6c)."""
+    lam = neumann_lambda(k_s, k_l, c_s, c_l, rho, L, Tw, Tm, Ti)
+    return 2.0 * lam * np.sqrt(k_s / (rho * c_s) * np.asarray(t, dtype=float))
+
+
+def neumann_temperature(x, t, k_s, k_l, c_s, c_l, rho, L, Tw, Tm, Ti) -> np.ndarray:
+    """Two-phase Neumann temperature [K] (VALIDATION.md 6c), front s = 2 lambda sqrt(alpha_s t):
+
+    solid  (x < s): T = Tw + (Tm - Tw) erf(x / (2 sqrt(alpha_s t))) / erf(lambda)
+    liquid (x > s): T = Ti - (Ti - Tm) erfc(x / (2 sqrt(alpha_l t))) / erfc(nu lambda)
+    """
+    if not t > 0.0:
+        raise ValueError(f"t must be > 0, got {t}")
+    x = np.asarray(x, dtype=float)
+    lam = neumann_lambda(k_s, k_l, c_s, c_l, rho, L, Tw, Tm, Ti)
+    a_s, a_l = k_s / (rho * c_s), k_l / (rho * c_l)
+    nu = math.sqrt(a_s / a_l)
+    eta_s = x / (2.0 * math.sqrt(a_s * t))
+    solid = Tw + (Tm - Tw) * erf(eta_s) / math.erf(lam)
+    liquid = Ti - (Ti - Tm) * erfc(x / (2.0 * math.sqrt(a_l * t))) / math.erfc(nu * lam)
+    return np.where(eta_s < lam, solid, liquid)
+
+
+# ---------------------------------------------------------------------------- rheology
+# Steady plane-channel flows of generalised Newtonian fluids (Bird, Armstrong & Hassager,
+# Dynamics of Polymeric Liquids vol. 1, 2nd ed. 1987, ch. 4; Bird, Stewart & Lightfoot,
+# Transport Phenomena, 2nd ed. 2002, section 8.3). Walls at y = 0 and y = 2H,
+# as the poiseuille series above with L = 2H; centre line yc = H; G [Pa/m = N/m^3] is
+# the driving force per volume (rho F, or -dp/dx); the stress is tau = -G (y - yc).
+
+
+def power_law_channel_velocity(y, H, G, K, n) -> np.ndarray:
+    """Steady power-law fluid (mu = K gdot^(n-1)) between walls y = 0 and y = 2H [m/s]:
+
+    u(y) = n / (n + 1) (G / K)^(1/n) [H^((n+1)/n) - |y - H|^((n+1)/n)],
+
+    from K |du/dy|^n = G |y - H|; n = 1 is Newtonian Poiseuille G / (2K) y (2H - y).
+    """
+    y = np.asarray(y, dtype=float)
+    p = (n + 1.0) / n
+    return n / (n + 1.0) * (G / K) ** (1.0 / n) * (H**p - np.abs(y - H) ** p)
+
+
+def bingham_channel_velocity(y, H, G, mu_p, tau_y) -> np.ndarray:
+    """Steady ideal Bingham fluid (|tau| = tau_y + mu_p gdot where it flows) between walls
+    y = 0 and y = 2H [m/s]. Plug half-width y0 = tau_y / G; outside the plug
+
+    u(y) = G / (2 mu_p) [(H - y0)^2 - (|y - H| - y0)^2],
+
+    inside (|y - H| <= y0) the plug velocity G (H - y0)^2 / (2 mu_p); no flow when
+    y0 >= H. tau_y = 0 is Newtonian Poiseuille.
+    """
+    y = np.asarray(y, dtype=float)
+    y0 = tau_y / G
+    if y0 >= H:
+        return np.zeros_like(y)
+    s = np.maximum(np.abs(y - H) - y0, 0.0)
+    return G / (2.0 * mu_p) * ((H - y0) ** 2 - s**2)
+
+
+def arrhenius_couette_velocity(y, L, V, T1, T2, mu_ref, T_ref, T_act) -> np.ndarray:
+    """Steady Couette flow, wall y = 0 at rest, wall y = L at V [m/s], with viscosity
+    mu(T) = mu_ref exp(T_act (1/T - 1/T_ref)) and T linear from T1 (y = 0) to T2 (y = L) [K]:
+
+    u(y) = V int_0^y dy' / mu(T(y')) / int_0^L dy' / mu(T(y')),
+
+    since the shear stress mu du/dy is uniform across the gap (no pressure gradient;
+    viscous heating neglected). Integrals by scipy.integrate.quad; mu_ref cancels.
+    T_act = 0 gives the linear profile V y / L.
+    """
+
+    def fluidity(s):
+        temp = T1 + (T2 - T1) * s / L
+        return math.exp(-T_act * (1.0 / temp - 1.0 / T_ref)) / mu_ref
+
+    y = np.asarray(y, dtype=float)
+    total = quad(fluidity, 0.0, L, epsabs=0.0, epsrel=1e-13, limit=200)[0]
+    flat = [quad(fluidity, 0.0, yy, epsabs=0.0, epsrel=1e-13, limit=200)[0] for yy in y.ravel()]
+    return V * np.asarray(flat).reshape(y.shape) / total

@@ -62,15 +62,15 @@ def test_wall_reaction_balances_fluid_wall_accelerations(boundary):
             ps["rho"], ps["material"], mats.rho0, mats.b_coef, mats.gamma, mats.p_background, p, pr
         )
         pressures.append(pr)
-    sim._fluid_wall_pass(
+    sim.wall_module.fluid_wall_pass(
+        sim,
         pressures[0],
         pressures[1],
         np.zeros(n),
         acc,
-        np.zeros((0, dim)),
-        np.zeros(0),
+        (np.zeros((0, dim)), np.zeros(0), np.zeros((0, dim, dim))),
         np.zeros(n),
-        False,
+        (False, False),
     )
     on_fluid = (fluid["mass"][:, None] * acc).sum(axis=0)
     on_wall = sim.state.wall["force"].sum(axis=0)

@@ -1,0 +1,73 @@
+"""The physics-module seam: what a physics declares, and how the time loop calls it.
+
+A physics module (fluid, walls, heat, later solids, damage, rigid bodies, ...) is an
+object the time loop (solver/simulation.py) holds in a list. The loop knows physics
+only through this interface; it orders the stages, and nothing else:
+
+    prepare(sim, t)        per-particle updates before the pair passes: equation of
+                           state, temperature from enthalpy, viscosity laws
+    rates(sim, t)          pair passes per relation (fluid-fluid, fluid-wall, ...):
+                           each adds into its declared rate arrays (gather only);
+                           the module listed first overwrites the shared rates
+    finish(sim)            after the integrator: floors, shifting, frozen particles
+    dt_limit(sim)          the largest stable step of this physics without the CFL
+                           factor [s] (inf when it sets none); the loop takes
+                           dt = cfl * min over modules, capped by time.dt_max
+
+Each module declares its fields per particle set (``fields``: name, components, unit,
+saved in frames / checkpoints, and for an integrated field the name of its rate) and
+the (set, field, rate) triples the integrator advances (``integrated``): the
+integrator advances every declared pair, so a new physics needs no edit there, nor in
+io/, which writes what the state holds. A module that is off is not in the list and
+costs nothing.
+
+Kernels stay plain numba functions of arrays, scalars and tuples (STYLE.md); a module
+only gathers their arguments from the state and calls them.
+"""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class FieldSpec:
+    """A per-particle array a module needs: a scalar, a ``vector`` (dim components) or a
+    ``tensor`` (dim x dim components), with its ``unit``. ``rate`` names the field that
+    holds its time derivative when the integrator advances it."""
+
+    name: str
+    vector: bool = False
+    dtype: type = np.float64
+    tensor: bool = False
+    unit: str = ""
+    rate: str | None = None
+
+
+class PhysicsModule:
+    """Base of every physics module: every stage does nothing unless overridden."""
+
+    #: the name of the module; also its timer in ``Simulation.timers``
+    name = "module"
+
+    def fields(self) -> dict[str, tuple[FieldSpec, ...]]:
+        """Fields this module needs, by particle-set name (allocated by the loop)."""
+        return {}
+
+    def integrated(self) -> tuple[tuple[str, str, str], ...]:
+        """(set, field, rate) triples the integrator advances like the density."""
+        return ()
+
+    def prepare(self, sim, time: float) -> None:
+        """Per-particle updates before the pair passes at ``time``."""
+
+    def rates(self, sim, time: float) -> None:
+        """Pair passes at ``time``: add into this module's rate arrays."""
+
+    def finish(self, sim) -> None:
+        """Per-particle updates after the integrator has advanced a step."""
+
+    def dt_limit(self, sim) -> float:
+        """Largest stable step of this physics before the CFL factor [s]."""
+        return math.inf
