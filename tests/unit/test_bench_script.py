@@ -22,8 +22,9 @@ def test_case_builders_validate(bench):
     from sphcli.case import case_from_dict
 
     for key, builder in bench.CASE_BUILDERS.items():
-        case = case_from_dict(builder(0.2 if key == "a" else 0.25))
-        assert case.dimensions == (2 if key == "a" else 3)
+        two_d = key in ("a", "h")
+        case = case_from_dict(builder(0.2 if two_d else 0.25))
+        assert case.dimensions == (2 if two_d else 3)
 
 
 def test_tiny_measurement_record(bench):
