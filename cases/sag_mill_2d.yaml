@@ -12,9 +12,9 @@
 #   at nearly vertical positions". Simplified: no grate, no discharge trunnion (the
 #   slurry released by a lifter falls back into the charge, it does not leave the mill),
 #   no grinding media.
-# Rheology: the slurry is NEWTONIAN here (1600 kg/m^3, 0.1 Pa s) until a non-Newtonian
-#   rheology module lands (the seed: "next step is to add suitable material rheology");
-#   then give the material a Bingham or power-law model instead.
+# Rheology: the slurry is NEWTONIAN here (1600 kg/m^3, 0.1 Pa s); the seed's "next step
+#   is to add suitable material rheology" is cases/sag_mill_bingham_2d.yaml, the same
+#   mill with a Bingham slurry (yield stress 100 Pa).
 # Size: 2,124 slurry particles and 1,920 wall particles (shell and lifters, which turn
 #   with the drum) at spacing 0.01 m (lifters 4 spacings thick).
 # Expected runtime: about 5 minutes to t = 3 s, one and a half turns (315 s measured

@@ -72,6 +72,14 @@ BENCHMARKS = {
         lambda: [heat.run_held_wall(0.01), heat.run_held_wall(0.005)],
         lambda: heat.run_held_wall(0.01),
     ),
+    "htc_wall": (
+        lambda: [heat.run_held_wall(0.005, "htc_wall"), heat.run_held_wall(0.0025, "htc_wall")],
+        lambda: heat.run_held_wall(0.005, "htc_wall"),
+    ),
+    "neumann": (
+        lambda: [heat.run_neumann(0.01), heat.run_neumann(0.005)],
+        lambda: heat.run_neumann(0.01),
+    ),
     "stefan": (
         lambda: [heat.run_stefan(0.01), heat.run_stefan(0.005)],
         lambda: heat.run_stefan(0.01),

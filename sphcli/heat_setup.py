@@ -24,6 +24,7 @@ from sphcli.io.tables import check_covers, read_property_table
 from sphcli.physics.thermal import (
     HEAT_FIELDS,
     WALL_KINDS,
+    ConductivityTable,
     HeatConfig,
     HeatModule,
     build_enthalpy_table,
@@ -125,10 +126,20 @@ def heat_config(case: Case, names: list[str]) -> HeatConfig:
             if pc.rigid_above is not None:
                 rigid_above = pc.rigid_above
         entries.append(material_enthalpy(c_spec, latent, solidus, liquidus, fs_spec))
-        conductivity.append(thermal.conductivity)
+        k = thermal.conductivity
+        if isinstance(k, int | float):
+            k_spec, k_max = float(k), float(k)
+        else:
+            path = f"{base}.thermal.conductivity.file"
+            k_spec = _table(case, path, k, ("temperature [K]", "conductivity [W/m/K]"))
+            _check_cover(case, path, k_spec[0], starts.get(name, []))
+            k_max = float(np.max(k_spec[1]))
+        conductivity.append(k_spec)
         rigid.append(rigid_above)
-        alpha = max(alpha, thermal.conductivity / (mat.density * c_min))
-    return HeatConfig(build_enthalpy_table(entries), np.array(conductivity), np.array(rigid), alpha)
+        alpha = max(alpha, k_max / (mat.density * c_min))
+    return HeatConfig(
+        build_enthalpy_table(entries), ConductivityTable.build(conductivity), np.array(rigid), alpha
+    )
 
 
 def add_heat_module(case: Case, config: SolverConfig) -> None:
@@ -153,7 +164,7 @@ def add_heat_module(case: Case, config: SolverConfig) -> None:
         src.fields.update(
             enthalpy=float(heat.table.enthalpy(mat, t_in)),
             temperature=t_in,
-            conductivity=float(heat.conductivity[mat]),
+            conductivity=float(heat.conductivity.at(mat, t_in)),
         )
 
 
@@ -197,7 +208,7 @@ def initial_fluid_heat(case: Case, config: SolverConfig, fluid: ParticleSet) -> 
         _check_expression_cover(case, body.material, path, temperature)
         fluid["temperature"][sel] = temperature
         fluid["enthalpy"][sel] = heat.table.enthalpy(mat, temperature)
-        fluid["conductivity"][sel] = heat.conductivity[mat]
+        fluid["conductivity"][sel] = heat.conductivity.at(mat, temperature)
 
 
 def _check_expression_cover(case: Case, name: str, path: str, temperature: np.ndarray) -> None:
@@ -206,6 +217,9 @@ def _check_expression_cover(case: Case, name: str, path: str, temperature: np.nd
     c = mat.thermal.specific_heat
     if not isinstance(c, int | float):
         tables.append((f"materials.{name}.thermal.specific_heat.file", c, "specific heat [J/kg/K]"))
+    k = mat.thermal.conductivity
+    if not isinstance(k, int | float):
+        tables.append((f"materials.{name}.thermal.conductivity.file", k, "conductivity [W/m/K]"))
     pc = mat.phase_change
     if pc is not None and not isinstance(pc.solid_fraction, str):
         tables.append(

@@ -10,6 +10,7 @@ here (io/tables.py).
 
 from functools import partial
 
+from sphcli.case.heat import has_viscosity_law
 from sphcli.case.loader import CaseError
 from sphcli.case.models import Case
 from sphcli.heat_setup import heat_on
@@ -49,15 +50,7 @@ def _law_spec(case: Case, name: str, mat) -> dict | float:
 
 def rheology_on(case: Case) -> bool:
     """Whether any fluid material needs the per-particle viscosity."""
-    for mat in case.materials.values():
-        if getattr(mat, "type", "fluid") != "fluid":
-            continue
-        if not isinstance(mat.viscosity, int | float):
-            return True
-        pc = getattr(mat, "phase_change", None)
-        if pc is not None and pc.mushy_viscosity_factor != 1.0:
-            return True
-    return False
+    return has_viscosity_law(case)
 
 
 def add_rheology_module(case: Case, config: SolverConfig) -> None:

@@ -201,6 +201,50 @@ def _thermal_field_checks(case: Case) -> list[tuple[Loc, str]]:
     ]
 
 
+#: frame and probe fields of the viscosity laws (physics/rheology.py)
+RHEOLOGY_FIELDS = ("viscosity", "shear_rate")
+
+
+def has_viscosity_law(case: Case) -> bool:
+    """A fluid material with a viscosity law, or a mushy zone that raises viscosity:
+    then particles carry their own viscosity and shear rate (rheology_setup.py)."""
+    for mat in case.materials.values():
+        if getattr(mat, "type", "fluid") != "fluid":
+            continue
+        if not isinstance(mat.viscosity, int | float):
+            return True
+        pc = getattr(mat, "phase_change", None)
+        if pc is not None and pc.mushy_viscosity_factor != 1.0:
+            return True
+    return False
+
+
+def _rheology_field_checks(case: Case) -> list[tuple[Loc, str]]:
+    """The viscosity and shear_rate fields exist only with a viscosity law."""
+    if has_viscosity_law(case):
+        return []
+    requests: list[tuple[Loc, list[str]]] = [(("output", "fields"), case.output.fields)]
+    for i, probe in enumerate(case.probes):
+        if probe.type == "point":
+            requests.append((("probes", i, "fields"), probe.fields))
+    return [
+        (
+            loc + (j,),
+            f"field {name!r} needs a viscosity law (every material's viscosity is a"
+            " constant number, which the case file already states)",
+        )
+        for loc, names in requests
+        for j, name in enumerate(names)
+        if name in RHEOLOGY_FIELDS
+    ]
+
+
 def heat_checks(case: Case) -> list[tuple[Loc, str]]:
-    """Whole-case checks of heat: temperatures where heat is on, no heat keys where off."""
-    return _temperature_checks(case) + _wall_thermal_checks(case) + _thermal_field_checks(case)
+    """Whole-case checks of heat and viscosity laws: temperatures where heat is on, no
+    heat keys where off, physics fields only where their physics is on."""
+    return (
+        _temperature_checks(case)
+        + _wall_thermal_checks(case)
+        + _thermal_field_checks(case)
+        + _rheology_field_checks(case)
+    )

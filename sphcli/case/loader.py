@@ -570,8 +570,10 @@ def iter_files(case: Case) -> Iterator[tuple[Loc, str]]:
         if isinstance(mat.viscosity, TableViscosity):
             yield loc + ("viscosity", "file"), mat.viscosity.file
         thermal = getattr(mat, "thermal", None)
-        if thermal is not None and isinstance(thermal.specific_heat, TemperatureTable):
-            yield loc + ("thermal", "specific_heat", "file"), thermal.specific_heat.file
+        for key in ("specific_heat", "conductivity"):
+            table = getattr(thermal, key, None)
+            if isinstance(table, TemperatureTable):
+                yield loc + ("thermal", key, "file"), table.file
         phase = getattr(mat, "phase_change", None)
         if phase is not None and isinstance(phase.solid_fraction, TemperatureTable):
             yield loc + ("phase_change", "solid_fraction", "file"), phase.solid_fraction.file

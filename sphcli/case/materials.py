@@ -248,7 +248,10 @@ class ThermalProperties(CaseModel):
     rho dH/dt = div(k grad T) (Cleary & Monaghan 1999). Giving it switches heat on: every
     body and inlet of the material then needs a temperature."""
 
-    conductivity: PositiveFloat = Field(description="thermal conductivity k [W/m/K]")
+    conductivity: number_or(PositiveFloat, TemperatureTable) = Field(
+        description="thermal conductivity k [W/m/K]: a number, or {file: k_of_T.csv} with"
+        " rows temperature [K], k [W/m/K] (e.g. a solid and a liquid phase)"
+    )
     specific_heat: number_or(PositiveFloat, TemperatureTable) = Field(
         description="specific heat capacity c [J/kg/K]: a number, or {file: c_of_T.csv}"
         " with rows temperature [K], c [J/kg/K]"

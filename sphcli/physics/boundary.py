@@ -66,7 +66,7 @@ from numba import njit, prange
 from sphcli.physics.fluid import tait_pressure
 from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import FieldSpec, PhysicsModule
-from sphcli.physics.pairs import cell_coords, neighbour_cell, stencil_size
+from sphcli.physics.pairs import cell_coords, neighbour_cell
 
 WALL_FORCE = 0
 DYNAMIC_PARTICLES = 1
@@ -157,7 +157,7 @@ def wall_continuity(axes, wall, fluid, cells, grid, kern, drho_w):
     xw, vw = wall
     xf, vf, massf = fluid
     cell_of_w, fcell_start, fcell_order = cells
-    ncell, period = grid
+    ncell, period, offsets = grid
     kernel, h, norm, support = kern
     n = xw.shape[0]
     three = len(axes) == 3
@@ -166,8 +166,8 @@ def wall_continuity(axes, wall, fluid, cells, grid, kern, drho_w):
     for k in prange(n):
         cx, cy, cz = cell_coords(cell_of_w[k], ncell)
         dr = 0.0
-        for o in range(stencil_size(axes)):
-            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, ncell, period)
+        for o in range(offsets.shape[0]):
+            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, grid)
             if not ok:
                 continue
             for slot in range(fcell_start[c], fcell_start[c + 1]):
@@ -188,7 +188,7 @@ def wall_continuity(axes, wall, fluid, cells, grid, kern, drho_w):
 
 @njit(parallel=True, fastmath=True, cache=True)
 def fluid_wall_rates(
-    axes, fluid, wall, cells, grid, kern, wall_consts, mats, scheme, flags, out, shift_out
+    axes, fluid, wall, cells, grid, kern, wall_consts, mats, scheme, out, shift_out, grad_v, mu
 ):
     """Fluid particles gather from wall particles; adds into ``drho`` and ``acc``
     (and, when ``shifting``, the wall's share of ``grad_c`` and ``kernel_sum``), and
@@ -212,15 +212,14 @@ def fluid_wall_rates(
     x, v, rho, p_over_rho2, material = fluid
     xw, vw, rhow, p_over_rho2_w, massw, slip, method, normal, depth, back = wall
     wcell_start, wcell_order, near, cell_of = cells
-    ncell, period = grid
+    ncell, period, offsets = grid
     kernel, h, norm, support = kern
     r0, force_d = wall_consts
-    sound_speed, viscosity, mu = mats
-    per_particle = mu.shape[0] > 0
+    sound_speed, viscosity = mats
     xi, eta2, alpha = scheme[0], scheme[1], scheme[2]
-    shifting, velocity_gradient = flags
     drho, acc, wall_weight = out
-    grad_c, kernel_sum, grad_v = shift_out
+    if shift_out is not None:
+        grad_c, kernel_sum = shift_out  # outside prange (physics/pairs.py)
     three = len(axes) == 3
     support2 = support * support
     inv_h = 1.0 / h
@@ -231,7 +230,9 @@ def fluid_wall_rates(
         mi = material[i]
         rhoi = rho[i]
         ci = sound_speed[mi]
-        visc = 2.0 * (mu[i] if per_particle else viscosity[mi])
+        visc = 2.0 * viscosity[mi]
+        if mu is not None:
+            visc = 2.0 * mu[i]
         dr = 0.0
         g00 = 0.0
         g01 = 0.0
@@ -253,8 +254,8 @@ def fluid_wall_rates(
         fx = 0.0
         fy = 0.0
         fz = 0.0
-        for o in range(stencil_size(axes)):
-            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, ncell, period)
+        for o in range(offsets.shape[0]):
+            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, grid)
             if not ok:
                 continue
             for slot in range(wcell_start[c], wcell_start[c + 1]):
@@ -309,13 +310,13 @@ def fluid_wall_rates(
                 ax -= g * rx
                 ay -= g * ry
                 az -= g * rz
-                if shifting:
+                if shift_out is not None:
                     vk = mk / rhok
                     ks += vk * w
                     gcx += vk * f * rx
                     gcy += vk * f * ry
                     gcz += vk * f * rz
-                if velocity_gradient and slip[k] == 0:
+                if grad_v is not None and slip[k] == 0:
                     # v_k - v_a = -beta (v_a - v_w), u = v_a - v_w
                     vb = -(1.0 + depth_k / max(dist, 0.5 * r0)) * mk / rhok * f
                     g00 += vb * ux * rx
@@ -327,7 +328,7 @@ def fluid_wall_rates(
                     g20 += vb * uz * rx
                     g21 += vb * uz * ry
                     g22 += vb * uz * rz
-        if velocity_gradient:
+        if grad_v is not None:
             grad_v[i, 0, 0] += g00
             grad_v[i, 0, 1] += g01
             grad_v[i, 1, 0] += g10
@@ -338,7 +339,7 @@ def fluid_wall_rates(
                 grad_v[i, 2, 0] += g20
                 grad_v[i, 2, 1] += g21
                 grad_v[i, 2, 2] += g22
-        if shifting:
+        if shift_out is not None:
             kernel_sum[i] += ks
             grad_c[i, 0] += gcx
             grad_c[i, 1] += gcy
@@ -357,7 +358,7 @@ def fluid_wall_rates(
 
 
 @njit(parallel=True, fastmath=True, cache=True)
-def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, scheme, force):
+def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, scheme, mu, force):
     """Force of the fluid on each wall particle [N]: minus the mass times the pair
     accelerations that ``fluid_wall_rates`` gives the fluid, gathered by the wall.
 
@@ -368,16 +369,15 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
     Used for body probes only; tests check sum_k F_k = -sum_a m_a a_a(walls).
     ``fluid`` = (x, v, rho, P/rho^2, mass, material, wall_weight); ``cells`` = (cell_of
     of the walls, cell_start and cell_order of the fluid); the rest as in
-    fluid_wall_rates.
+    fluid_wall_rates (``mu``: the per-particle viscosity, or None).
     """
     xw, vw, rhow, p_over_rho2_w, massw, slip, method, normal, depth, back = wall
     x, v, rho, p_over_rho2, mass, material, wall_weight = fluid
     cell_of_w, fcell_start, fcell_order = cells
-    ncell, period = grid
+    ncell, period, offsets = grid
     kernel, h, norm, support = kern
     r0, force_d = wall_consts
-    sound_speed, viscosity, mu = mats
-    per_particle = mu.shape[0] > 0
+    sound_speed, viscosity = mats
     xi, eta2, alpha = scheme[0], scheme[1], scheme[2]
     n = xw.shape[0]
     three = len(axes) == 3
@@ -390,8 +390,8 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
         fx = 0.0
         fy = 0.0
         fz = 0.0
-        for o in range(stencil_size(axes)):
-            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, ncell, period)
+        for o in range(offsets.shape[0]):
+            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, grid)
             if not ok:
                 continue
             for slot in range(fcell_start[c], fcell_start[c + 1]):
@@ -406,6 +406,9 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
                 w, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
                 mi = material[i]
                 rhoi = rho[i]
+                visc = 2.0 * viscosity[mi]
+                if mu is not None:
+                    visc = 2.0 * mu[i]
                 inv = 1.0 / (r2 + eta2)
                 ux = v[i, 0] - vw[k, 0]
                 uy = v[i, 1] - vw[k, 1]
@@ -422,7 +425,7 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
                     rhoi,
                     rhow[k],
                     sound_speed[mi],
-                    2.0 * (mu[i] if per_particle else viscosity[mi]),
+                    visc,
                     depth_k,
                     dist,
                     ur,
@@ -513,16 +516,17 @@ class WallModule(PhysicsModule):
                 sim.config.kern,
                 wall["drho"],
             )
-        grad_c, kernel_sum, grad_v, _ = sim.fluid_module.gradient_arrays(fluid)
+        fm = sim.fluid_module
+        shifting = fm.shifting_arrays(fluid)
         self.fluid_wall_pass(
             sim,
             fluid["p_over_rho2"],
             wall["p_over_rho2"],
             fluid["drho"],
             fluid["acc"],
-            (grad_c, kernel_sum, grad_v),
             fluid["wall_weight"],
-            sim.fluid_module.flags,
+            shifting[:2] if shifting is not None else None,
+            fm.velocity_gradient(fluid),
         )
 
     def finish(self, sim):
@@ -551,15 +555,13 @@ class WallModule(PhysicsModule):
         return (0.5 * cfg.spacing, cfg.wall_force_d), (
             cfg.materials.sound_speed,
             cfg.materials.viscosity,
-            sim.fluid_module.particle_viscosity(sim.state.fluid),
         )
 
     def fluid_wall_pass(
-        self, sim, p_over_rho2, p_over_rho2_w, drho, acc, shift_out, wall_weight, flags
+        self, sim, p_over_rho2, p_over_rho2_w, drho, acc, wall_weight, shift_out, grad_v
     ) -> None:
         """fluid_wall_rates on the current cell lists, into the given arrays;
-        ``shift_out`` = (grad_c, kernel_sum, grad_v), ``flags`` = (shifting, velocity
-        gradient)."""
+        ``shift_out`` = (grad_c, kernel_sum) and ``grad_v`` or None (fluid_wall_rates)."""
         cfg = sim.config
         fluid = sim.state.fluid
         wall = sim.state.wall
@@ -575,9 +577,10 @@ class WallModule(PhysicsModule):
             wall_consts,
             mats,
             cfg.scheme,
-            flags,
             (drho, acc, wall_weight),
             shift_out,
+            grad_v,
+            sim.fluid_module.particle_viscosity(fluid),
         )
 
     def wall_forces(self, sim) -> None:
@@ -615,9 +618,9 @@ class WallModule(PhysicsModule):
             pr_w,
             np.zeros(len(fluid)),
             np.zeros((len(fluid), dim)),
-            (np.zeros((0, dim)), np.zeros(0), np.zeros((0, dim, dim))),
             weight,
-            (False, False),
+            None,
+            None,
         )
         wall_consts, mats_t = self._consts(sim)
         wall_reaction(
@@ -630,5 +633,6 @@ class WallModule(PhysicsModule):
             wall_consts,
             mats_t,
             cfg.scheme,
+            sim.fluid_module.particle_viscosity(fluid),
             wall["force"],
         )

@@ -51,7 +51,7 @@ from numba import njit, prange
 
 from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import FieldSpec, PhysicsModule
-from sphcli.physics.pairs import cell_coords, neighbour_cell, stencil_size
+from sphcli.physics.pairs import cell_coords, neighbour_cell
 from sphcli.physics.shifting import SURFACE_KERNEL_SUM, apply_shifting, shifting_coefficient
 from sphcli.physics.timestep import max_norms, stable_dt_limit
 
@@ -82,7 +82,7 @@ def tait_pressure(rho, material, rho0, b_coef, gamma, p_background, p, p_over_rh
 
 @njit(parallel=True, fastmath=True, cache=True)
 def fluid_fluid_rates(
-    axes, fluid, cells, grid, kern, mats, scheme, gravity, flags, out, shift_out, heat, dH
+    axes, fluid, cells, grid, kern, mats, scheme, gravity, out, grad_v, shift_out, mu, heat, dH
 ):
     """Fused fluid-fluid pass: continuity, delta-SPH, pressure, Cleary and artificial
     viscosity; overwrites ``drho`` and ``acc`` (gravity included).
@@ -90,42 +90,40 @@ def fluid_fluid_rates(
     Arguments (tuples built once, physics/pairs.py): ``fluid`` = (x, v, rho, p, P/rho^2,
     mass, material); ``cells`` = (cell_of, cell_start, cell_order) of the fluid;
     ``grid`` = (ncell, period); ``kern`` = (kernel, h, norm, support); ``mats`` =
-    (rho0, c_s, pair viscosity 4 mu_a mu_b / (mu_a + mu_b) per material pair, mu per
-    particle): when the last is not empty (viscosity laws, physics/rheology.py) the pair
-    viscosity is 4 mu_a mu_b / (mu_a + mu_b) of the particles' own viscosities;
-    ``scheme`` = (xi, eta^2, alpha, delta, spacing); ``flags`` = (shifting, velocity
-    gradient); ``out`` = (drho, acc).
+    (rho0, c_s, pair viscosity 4 mu_a mu_b / (mu_a + mu_b)) per material (pair);
+    ``scheme`` = (xi, eta^2, alpha, delta, spacing); ``out`` = (drho, acc).
 
-    ``shift_out`` = (grad_c, kernel_sum, grad_v, grad_rho). With the velocity-gradient
-    flag (or shifting) the pass fills (grad v_a)_kl = sum_b V_b (v_b - v_a)_k
-    (grad_a W_ab)_l; with shifting also the shifting gradient
-    sum_b V_b [1 + 0.2 (W_ab / W(spacing))^4] grad_a W_ab, the kernel sum
-    sum_b V_b W_ab (self included) and grad rho_a like grad v (physics/shifting.py).
-    Terms whose coefficient is zero (delta, every viscosity) are skipped.
-
-    ``heat`` = (T, k) per particle, or empty arrays when heat is off: the fluid-fluid
-    conduction of physics/thermal.py, fused here because it shares the neighbour loop
-    (a separate pass cost 40 % of the step of benchmark case h, the fused term 7 %);
-    overwrites ``dH`` = dH/dt [W/kg] (its own argument: see physics/pairs.py on
-    tuples of outputs)."""
+    Optional parts, each None when off (numba then compiles the pass without them, so
+    a physics that is off costs nothing; physics/pairs.py):
+    - ``grad_v``: filled with (grad v_a)_kl = sum_b V_b (v_b - v_a)_k (grad_a W_ab)_l
+      (viscosity laws, shifting);
+    - ``shift_out`` = (grad_c, kernel_sum, grad_rho): the shifting gradient
+      sum_b V_b [1 + 0.2 (W_ab / W(spacing))^4] grad_a W_ab, the kernel sum
+      sum_b V_b W_ab (self included) and grad rho_a like grad v (physics/shifting.py);
+    - ``mu``: per-particle viscosity (viscosity laws, physics/rheology.py); the pair
+      viscosity is then 4 mu_a mu_b / (mu_a + mu_b) of the particles' own;
+    - ``heat`` = (T, k) per particle and ``dH``: the fluid-fluid conduction of
+      physics/thermal.py, fused here because it shares the neighbour loop (a separate
+      pass cost 40 % of the step of benchmark case h); overwrites dH/dt [W/kg].
+    Terms whose coefficient is zero (delta, every viscosity) are skipped."""
     x, v, rho, p, p_over_rho2, mass, material = fluid
     cell_of, cell_start, cell_order = cells
-    ncell, period = grid
+    ncell, period, offsets = grid
     kernel, h, norm, support = kern
-    rho0, sound_speed, visc_pair, mu = mats
-    shifting, velocity_gradient = flags
-    gradients = shifting or velocity_gradient
-    per_particle = mu.shape[0] > 0
+    rho0, sound_speed, visc_pair = mats
     xi, eta2, alpha, delta, spacing = scheme
     drho, acc = out
-    grad_c, kernel_sum, grad_v, grad_rho = shift_out
-    temperature, conductivity = heat
-    has_heat = temperature.shape[0] > 0
+    if shift_out is not None:
+        # unpacked here, not inside prange: arrays unpacked from a tuple inside the
+        # parallel loop lose their writes (numba 0.68; physics/pairs.py)
+        grad_c, kernel_sum, grad_rho = shift_out
     n = x.shape[0]
     three = len(axes) == 3
     support2 = support * support
     w_self, _ = kernel_wf(kernel, 0.0, norm, h)
-    viscous = per_particle or xi * np.abs(visc_pair).max() > 0.0
+    viscous = xi * np.abs(visc_pair).max() > 0.0
+    if mu is not None:
+        viscous = True
     diffusive = delta > 0.0
     inv_h = 1.0 / h
     w_dx, _ = kernel_wf(kernel, spacing / h, norm, h)
@@ -136,9 +134,14 @@ def fluid_fluid_rates(
         pri = p_over_rho2[i]
         pi_ = p[i]
         ci = sound_speed[mi]
-        mui = mu[i] if per_particle else 0.0
-        temp_i = temperature[i] if has_heat else 0.0
-        cond_i = conductivity[i] if has_heat else 0.0
+        mui = 0.0
+        if mu is not None:
+            mui = mu[i]
+        temp_i = 0.0
+        cond_i = 0.0
+        if heat is not None:
+            temp_i = heat[0][i]
+            cond_i = heat[1][i]
         heat_sum = 0.0
         xi0 = x[i, 0]
         xi1 = x[i, 1]
@@ -168,8 +171,8 @@ def fluid_fluid_rates(
         g20 = 0.0
         g21 = 0.0
         g22 = 0.0
-        for o in range(stencil_size(axes)):
-            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, ncell, period)
+        for o in range(offsets.shape[0]):
+            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, grid)
             if not ok:
                 continue
             for s in range(cell_start[c], cell_start[c + 1]):
@@ -196,7 +199,7 @@ def fluid_fluid_rates(
                     grh = gravity[0] * rx + gravity[1] * ry + gravity[2] * rz
                     psi = (2.0 * (pi_ - p[j]) - (rhoi + rhoj) * grh) * inv_c2
                     dr += diff * (mj / rhoj) * psi * r2 * f * inv
-                if gradients:
+                if grad_v is not None or shift_out is not None:
                     vj = mj / rhoj
                     gx = vj * f * rx
                     gy = vj * f * ry
@@ -211,7 +214,7 @@ def fluid_fluid_rates(
                     g20 -= uz * gx
                     g21 -= uz * gy
                     g22 -= uz * gz
-                    if shifting:
+                    if shift_out is not None:
                         ks += vj * w
                         rr = w / w_dx
                         anti = 1.0 + 0.2 * rr * rr * rr * rr
@@ -222,11 +225,11 @@ def fluid_fluid_rates(
                         grx += drj * gx
                         gry += drj * gy
                         grz += drj * gz
-                if has_heat:
+                if heat is not None:
                     # Cleary & Monaghan (1999); 0 when either particle has k = 0
-                    cond_j = conductivity[j]
+                    cond_j = heat[1][j]
                     cond_ij = 4.0 * cond_i * cond_j / max(cond_i + cond_j, 1e-300)
-                    heat_sum += mj / rhoj * cond_ij * (temp_i - temperature[j]) * f * r2 * inv
+                    heat_sum += mj / rhoj * cond_ij * (temp_i - heat[0][j]) * f * r2 * inv
                 # pressure, artificial and Cleary viscosity
                 coef = pri + p_over_rho2[j]
                 # approaching pairs only, written without a branch: in a developed
@@ -235,7 +238,7 @@ def fluid_fluid_rates(
                 cbar = 0.5 * (ci + sound_speed[material[j]])
                 coef -= alpha * cbar * h * min(ur, 0.0) * inv * 2.0 / (rhoi + rhoj)
                 if viscous:
-                    if per_particle:
+                    if mu is not None:
                         # the seed's harmonic mean of the particles' own viscosities
                         mu2 = 4.0 * mui * mu[j] / max(mui + mu[j], 1e-300)
                     else:
@@ -246,13 +249,13 @@ def fluid_fluid_rates(
                 ay -= g * ry
                 az -= g * rz
         drho[i] = dr
-        if has_heat:
+        if dH is not None:
             dH[i] = heat_sum / rhoi
         acc[i, 0] = ax
         acc[i, 1] = ay
         if three:
             acc[i, 2] = az
-        if gradients:
+        if grad_v is not None:
             grad_v[i, 0, 0] = g00
             grad_v[i, 0, 1] = g01
             grad_v[i, 1, 0] = g10
@@ -263,7 +266,7 @@ def fluid_fluid_rates(
                 grad_v[i, 2, 0] = g20
                 grad_v[i, 2, 1] = g21
                 grad_v[i, 2, 2] = g22
-        if shifting:
+        if shift_out is not None:
             kernel_sum[i] = ks + mass[i] / rhoi * w_self
             grad_c[i, 0] = gcx
             grad_c[i, 1] = gcy
@@ -289,10 +292,6 @@ class FluidModule(PhysicsModule):
         self.rheology = config.rheology is not None
         #: heat on: the fluid-fluid conduction runs in this pass (physics/thermal.py)
         self.heat = config.heat is not None
-        #: (shifting, velocity gradient) flags of the pair passes
-        self.flags = (self.shifting, self.rheology)
-        dim = config.dim
-        self._empty = (np.zeros((0, dim)), np.zeros(0), np.zeros((0, dim, dim)), np.zeros((0, dim)))
 
     def fields(self):
         specs = (
@@ -313,19 +312,19 @@ class FluidModule(PhysicsModule):
     def integrated(self):
         return (("fluid", "rho", "drho"),)
 
-    def gradient_arrays(self, fluid):
-        """(grad_c, kernel_sum, grad_v, grad_rho) the pair passes fill; empty
-        placeholders for those the flags leave out."""
-        grad_c, kernel_sum, grad_v, grad_rho = self._empty
+    def velocity_gradient(self, fluid):
+        """The velocity gradient the pair passes fill, or None when nothing needs it."""
+        return fluid["grad_v"] if self.shifting or self.rheology else None
+
+    def shifting_arrays(self, fluid):
+        """(grad_c, kernel_sum, grad_rho) of shifting, or None when it is off."""
         if self.shifting:
-            grad_c, kernel_sum, grad_rho = fluid["grad_c"], fluid["kernel_sum"], fluid["grad_rho"]
-        if self.shifting or self.rheology:
-            grad_v = fluid["grad_v"]
-        return grad_c, kernel_sum, grad_v, grad_rho
+            return fluid["grad_c"], fluid["kernel_sum"], fluid["grad_rho"]
+        return None
 
     def particle_viscosity(self, fluid):
-        """The per-particle viscosity [Pa s] with viscosity laws, else an empty array."""
-        return fluid["viscosity"] if self.rheology else self._empty[1]
+        """The per-particle viscosity [Pa s] with viscosity laws, else None."""
+        return fluid["viscosity"] if self.rheology else None
 
     def prepare(self, sim, time):
         fluid = sim.state.fluid
@@ -360,21 +359,16 @@ class FluidModule(PhysicsModule):
             (cells.cell_of, cells.cell_start, cells.cell_order),
             sim.grid_tuple,
             cfg.kern,
-            (mats.rho0, mats.sound_speed, mats.visc_pair, self.particle_viscosity(fluid)),
+            (mats.rho0, mats.sound_speed, mats.visc_pair),
             cfg.scheme,
             cfg.gravity_at(time),
-            self.flags,
             (fluid["drho"], fluid["acc"]),
-            self.gradient_arrays(fluid),
-            *self.heat_arrays(fluid),
+            self.velocity_gradient(fluid),
+            self.shifting_arrays(fluid),
+            self.particle_viscosity(fluid),
+            (fluid["temperature"], fluid["conductivity"]) if self.heat else None,
+            fluid["denthalpy"] if self.heat else None,
         )
-
-    def heat_arrays(self, fluid):
-        """((T, k), dH/dt) for the fused conduction term, or empty arrays without heat."""
-        if self.heat:
-            return (fluid["temperature"], fluid["conductivity"]), fluid["denthalpy"]
-        empty = self._empty[1]
-        return (empty, empty), empty
 
     def finish(self, sim):
         if not self.shifting:
@@ -402,6 +396,6 @@ class FluidModule(PhysicsModule):
         fluid = sim.state.fluid
         if not len(fluid):
             return math.inf
-        vmax, amax, _ = max_norms(fluid["v"], fluid["acc"])
+        vmax, amax = sim.fluid_norms
         nu_max = 0.0 if self.rheology else cfg.nu_max
         return stable_dt_limit(cfg.h, cfg.c_max, nu_max, vmax, amax)

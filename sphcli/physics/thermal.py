@@ -51,6 +51,10 @@ Frozen particles: with ``phase_change.rigid_above``, a fluid particle whose soli
 fraction exceeds it stops moving (velocity and acceleration zero); it still conducts,
 carries pressure like a dynamic wall particle and counts no more in the CFL.
 
+The conductivity may be a table of T (``ConductivityTable``; a phase's own k, as in the
+two-phase Neumann problem): each particle's k is then set from its T before the pair
+passes.
+
 Step limit: dt <= h^2 / (6 alpha_max), alpha = k / (rho c) (the form of the viscous
 limit, physics/timestep.py); the latent heat only makes the effective c larger.
 """
@@ -64,7 +68,7 @@ from numba import njit, prange
 from sphcli.physics.boundary import wall_side
 from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import FieldSpec, PhysicsModule
-from sphcli.physics.pairs import cell_coords, neighbour_cell, stencil_size
+from sphcli.physics.pairs import cell_coords, neighbour_cell
 
 ADIABATIC = 0
 HELD = 1
@@ -233,7 +237,7 @@ def conduction(axes, a, b, cells, grid, kern, eta2, same, accumulate, dH):
     xa, rhoa, Ta, ka = a
     xb, mb, rhob, Tb, kb = b
     cell_of, cell_start, cell_order = cells
-    ncell, period = grid
+    ncell, period, offsets = grid
     kernel, h, norm, support = kern
     three = len(axes) == 3
     support2 = support * support
@@ -244,8 +248,8 @@ def conduction(axes, a, b, cells, grid, kern, eta2, same, accumulate, dH):
         if ki > 0.0:
             cx, cy, cz = cell_coords(cell_of[i], ncell)
             Ti = Ta[i]
-            for o in range(stencil_size(axes)):
-                c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, ncell, period)
+            for o in range(offsets.shape[0]):
+                c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, grid)
                 if not ok:
                     continue
                 for slot in range(cell_start[c], cell_start[c + 1]):
@@ -284,7 +288,7 @@ def fluid_wall_heat(axes, fluid, wall, cells, grid, kern, eta2, r0, dH, lost):
     x, mass, rho, T, k = fluid
     xw, massw, rhow, kind, Tw, hc, normal, depth, back = wall
     wcell_start, wcell_order, near, cell_of = cells
-    ncell, period = grid
+    ncell, period, offsets = grid
     kernel, h, norm, support = kern
     three = len(axes) == 3
     support2 = support * support
@@ -295,8 +299,8 @@ def fluid_wall_heat(axes, fluid, wall, cells, grid, kern, eta2, r0, dH, lost):
         Ti = T[i]
         ki = k[i]
         total = 0.0
-        for o in range(stencil_size(axes)):
-            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, ncell, period)
+        for o in range(offsets.shape[0]):
+            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, grid)
             if not ok:
                 continue
             for slot in range(wcell_start[c], wcell_start[c + 1]):
@@ -320,8 +324,8 @@ def fluid_wall_heat(axes, fluid, wall, cells, grid, kern, eta2, r0, dH, lost):
                     beta = 1.0 + depth_j / max(dist, 0.5 * r0)
                     total += vol * 2.0 * ki * beta * (Ti - Tw[j]) * f * r2 / (r2 + eta2)
                 else:
-                    # surface delta 2 S_a with S_a = -sum_k V_k (r_ak . n_k) F_ak
-                    total -= 2.0 * hc[j] * (Ti - Tw[j]) * vol * side * proj * f
+                    # -(2 / rho_a) h_c (T_a - T_w) S_a, S_a = -sum_k V_k (r_ak . n_k) F_ak
+                    total += 2.0 * hc[j] * (Ti - Tw[j]) * vol * side * proj * f
         dH[i] += total / rho[i]
         lost[slot_a] = -mass[i] * total / rho[i]
 
@@ -363,13 +367,76 @@ HEAT_FIELDS = {
 
 
 @dataclass
+class ConductivityTable:
+    """k(T) of every material, flattened like ``EnthalpyTable`` (linear between rows,
+    held beyond the ends; two equal rows for a constant k, k = 0 without heat);
+    ``varies``: some material's k changes with T."""
+
+    offsets: np.ndarray
+    T: np.ndarray
+    k: np.ndarray
+    varies: bool
+
+    @classmethod
+    def build(cls, rows: list) -> "ConductivityTable":
+        """From one entry per material: a number, or (T, k) arrays."""
+        Ts, ks, offsets = [], [], [0]
+        varies = False
+        for row in rows:
+            if np.isscalar(row):
+                T, k = np.array([0.0, 1.0]), np.array([float(row)] * 2)
+            else:
+                T, k = (np.asarray(a, dtype=float) for a in row)
+                varies = varies or bool(np.ptp(k) > 0.0)
+            Ts.append(T)
+            ks.append(k)
+            offsets.append(offsets[-1] + len(T))
+        return cls(
+            np.array(offsets, dtype=np.int64), np.concatenate(Ts), np.concatenate(ks), varies
+        )
+
+    def at(self, material: int, temperature) -> np.ndarray:
+        """k [W/m/K] of ``material`` at ``temperature`` [K] (numpy, for set-up)."""
+        sl = slice(self.offsets[material], self.offsets[material + 1])
+        return np.interp(np.asarray(temperature, dtype=float), self.T[sl], self.k[sl])
+
+    def as_tuple(self):
+        return (self.offsets, self.T, self.k)
+
+
+@njit(parallel=True, cache=True)
+def conductivity_from_temperature(T, material, table, k_out):
+    """k of every particle from its material's k(T) table, ``table`` = (offsets, T, k):
+    linear between rows, held beyond the ends."""
+    offsets, Tk, kk = table
+    for i in prange(T.shape[0]):
+        m = material[i]
+        lo = offsets[m]
+        hi = offsets[m + 1] - 1
+        t = T[i]
+        if t <= Tk[lo]:
+            k_out[i] = kk[lo]
+            continue
+        if t >= Tk[hi]:
+            k_out[i] = kk[hi]
+            continue
+        while hi - lo > 1:
+            mid = (lo + hi) // 2
+            if Tk[mid] <= t:
+                lo = mid
+            else:
+                hi = mid
+        k_out[i] = kk[lo] + (t - Tk[lo]) / (Tk[hi] - Tk[lo]) * (kk[hi] - kk[lo])
+
+
+@dataclass
 class HeatConfig:
-    """The resolved heat settings: enthalpy tables and conductivities per material
+    """The resolved heat settings: enthalpy tables and conductivities k(T) per material
     (rows of the material table; k = 0 for materials without heat), ``rigid_above``
     per material (> 1: never frozen), and the largest diffusivity [m^2/s]."""
 
     table: EnthalpyTable
-    conductivity: np.ndarray
+    conductivity: ConductivityTable
     rigid_above: np.ndarray
     alpha_max: float
 
@@ -398,6 +465,7 @@ class HeatModule(PhysicsModule):
         self.wall_terms = "thermal_kind" in wall and bool(np.any(wall["thermal_kind"] != ADIABATIC))
         self.freezing = bool(np.any(heat.rigid_above <= 1.0))
         self._table = heat.table_tuple()
+        self._conductivity = heat.conductivity.as_tuple()
         self._power = 0.0
         state.counters.setdefault("heat_into_walls", 0.0)
 
@@ -419,6 +487,13 @@ class HeatModule(PhysicsModule):
             fluid["temperature"],
             fluid["solid_fraction"],
         )
+        if self.heat.conductivity.varies:
+            conductivity_from_temperature(
+                fluid["temperature"],
+                fluid["material"],
+                self._conductivity,
+                fluid["conductivity"],
+            )
         if self.conducting:
             wall = sim.state.wall
             wall_temperature_from_enthalpy(

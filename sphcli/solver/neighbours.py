@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit, prange
 
-from sphcli.physics.pairs import cell_coords, neighbour_cell
+from sphcli.physics.pairs import cell_coords, neighbour_cell, stencil_offsets
 
 
 @dataclass
@@ -29,6 +29,12 @@ class CellGrid:
     cell_size: np.ndarray  # (3,) cell edge per axis [m]
     ncell: np.ndarray  # (3,) int64 cell counts
     period: np.ndarray  # (3,) period length per axis, 0 where not periodic [m]
+    offsets: np.ndarray  # (3^d, 3) int64 neighbour-cell offsets (physics/pairs.py)
+
+    @property
+    def kernel_tuple(self) -> tuple:
+        """The ``grid`` argument of the pair kernels: (ncell, period, offsets)."""
+        return (self.ncell, self.period, self.offsets)
 
     @classmethod
     def build(cls, lo, hi, support: float, periodic) -> "CellGrid":
@@ -55,7 +61,7 @@ class CellGrid:
                 lo3[d] = lo[d] - support
                 size3[d] = support
                 n3[d] = n
-        return cls(lo3, size3, n3, per3)
+        return cls(lo3, size3, n3, per3, stencil_offsets(dim))
 
     @property
     def total(self) -> int:
@@ -117,7 +123,7 @@ class CellList:
         in it): a pair loop of another set may skip particles in cells marked 0."""
         g = self.grid
         out = np.zeros(g.total, dtype=np.uint8)
-        _mark_neighbourhoods(self.cell_start, g.ncell, g.period, out)
+        _mark_neighbourhoods(self.cell_start, g.kernel_tuple, out)
         return out
 
     def sort_permutation(self) -> np.ndarray:
@@ -126,16 +132,17 @@ class CellList:
 
 
 @njit(cache=True)
-def _mark_neighbourhoods(cell_start, ncell, period, out):
+def _mark_neighbourhoods(cell_start, grid, out):
     """out[c] = 1 for every cell c within one cell (wrapped on periodic axes) of a
-    cell that holds a particle."""
-    stencil = 27 if ncell[2] > 1 else 9
+    cell that holds a particle; ``grid`` = (ncell, period, offsets)."""
+    ncell = grid[0]
+    offsets = grid[2]
     for c in range(cell_start.shape[0] - 1):
         if cell_start[c + 1] == cell_start[c]:
             continue
         cx, cy, cz = cell_coords(c, ncell)
-        for o in range(stencil):
-            k, _, _, _, ok = neighbour_cell(o, cx, cy, cz, ncell, period)
+        for o in range(offsets.shape[0]):
+            k, _, _, _, ok = neighbour_cell(o, cx, cy, cz, grid)
             if ok:
                 out[k] = 1
 

@@ -118,7 +118,7 @@ class Simulation:
                     f"periodic axis {d} holds fewer than 3 kernel supports; enlarge the domain"
                 )
         #: ``grid`` argument of the pair kernels (physics/pairs.py)
-        self.grid_tuple = (self.grid.ncell, self.grid.period)
+        self.grid_tuple = self.grid.kernel_tuple
         self.fluid_cells = CellList(self.grid)
         self.wall_cells = CellList(self.grid)
         self._walls_binned = False
@@ -168,8 +168,11 @@ class Simulation:
     def _next_dt(self) -> float:
         cfg = self.config
         fluid = self.state.fluid
+        #: (max |v|, max |a|) of the fluid now, for the modules' step limits
+        self.fluid_norms = (0.0, 0.0)
         if len(fluid):
             vmax, amax, finite = max_norms(fluid["v"], fluid["acc"])
+            self.fluid_norms = (vmax, amax)
             if not finite or not np.all(np.isfinite(fluid["rho"])):
                 bad = int(
                     np.argmax(~np.isfinite(fluid["acc"]).all(axis=1) | ~np.isfinite(fluid["rho"]))
@@ -187,7 +190,7 @@ class Simulation:
         if cfg.dt_max is not None:
             dt = min(dt, cfg.dt_max)
         if cfg.dt_min is not None and dt < cfg.dt_min:
-            vmax, amax, _ = max_norms(fluid["v"], fluid["acc"]) if len(fluid) else (0.0, 0.0, True)
+            vmax, amax = self.fluid_norms
             which = min(limits, key=limits.get)
             raise Diverged(
                 f"time step {dt:.3e} s fell below dt_min = {cfg.dt_min:.3e} s at "

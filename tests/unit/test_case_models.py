@@ -449,11 +449,17 @@ def test_wall_thermal_form_is_told_by_its_keys(thermal, kind):
     assert again.bodies[1].thermal == case.bodies[1].thermal
 
 
-def test_heat_off_allows_viscosity_fields_and_no_wall_thermal():
+def test_heat_off_allows_viscosity_fields_of_a_law_and_no_wall_thermal():
     data = minimal(
         output={"interval": 0.01, "fields": ["velocity", "viscosity", "shear_rate"]},
         probes=[{"name": "p", "type": "point", "position": [0.5, 0.5], "fields": ["viscosity"]}],
     )
+    # viscosity fields need a viscosity law (a Newtonian case is refused: bad_cases)
+    data["materials"]["water"]["viscosity"] = {
+        "law": "power_law",
+        "consistency": 1e-3,
+        "index": 0.8,
+    }
     data["bodies"].append(
         {"name": "tank", "role": "wall", "shape": {"type": "box", "min": [0, 0], "max": [1, 1]}}
     )

@@ -45,16 +45,17 @@ def _rates(
         pair_axes(dim),
         (x, v, rho, p, pr, mass, material),
         (cells.cell_of, cells.cell_start, cells.cell_order),
-        (grid.ncell, grid.period),
+        grid.kernel_tuple,
         (kind, h, K.normalisation(kind, dim, h), support),
-        (rho0, np.array([c]), visc_pair, np.zeros(0)),
+        (rho0, np.array([c]), visc_pair),
         (viscous_xi(dim), 1e-8 * h * h, 0.0, 0.0, 1.0),
         np.array(gravity, dtype=float),
-        (False, False),
         (drho, acc),
-        (np.zeros((n, dim)), np.zeros(n), np.zeros((n, dim, dim)), np.zeros((n, dim))),
-        (np.zeros(0), np.zeros(0)),
-        np.zeros(0),
+        None,
+        None,
+        None,
+        None,
+        None,
     )
     return drho, acc, p
 

@@ -193,6 +193,27 @@ def slabs_contact_temperature(x, t, T1, T2, k1, k2, rhoc1, rhoc2) -> np.ndarray:
     return np.where(x < 0.0, left, right)
 
 
+def convective_wall_temperature(x, t, T_inf, T0, alpha, h, k) -> np.ndarray:
+    """Semi-infinite body x >= 0 at T0 cooled (or heated) from t = 0 through its face by
+    a heat-transfer coefficient h [W/m^2/K] to T_inf, -k dT/dx = h (T_inf - T) at x = 0
+    (Carslaw & Jaeger 1959, sec. 2.7; Incropera's case 3):
+
+    (T - T0) / (T_inf - T0) = erfc(u) - exp(h x / k + h^2 alpha t / k^2)
+                              erfc(u + h sqrt(alpha t) / k),   u = x / (2 sqrt(alpha t))
+
+    evaluated with the scaled complementary error function erfcx to stay finite."""
+    from scipy.special import erfcx
+
+    if not t > 0.0:
+        raise ValueError(f"t must be > 0, got {t}")
+    x = np.asarray(x, dtype=float)
+    root = math.sqrt(alpha * t)
+    u = x / (2.0 * root)
+    b = h * root / k
+    # exp(2 u b + b^2) erfc(u + b) = exp(-u^2) erfcx(u + b)
+    return T0 + (T_inf - T0) * (erfc(u) - np.exp(-(u**2)) * erfcx(u + b))
+
+
 def held_wall_temperature(x, t, Tw, T0, alpha) -> np.ndarray:
     """Semi-infinite body x >= 0 at T0 whose face x = 0 is held at Tw from t = 0 [K]:
 

@@ -12,7 +12,13 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from analytic import held_wall_temperature, slabs_contact_temperature, stefan_lambda
+from analytic import (
+    convective_wall_temperature,
+    held_wall_temperature,
+    neumann_lambda,
+    slabs_contact_temperature,
+    stefan_lambda,
+)
 from validation_bench import Check, Result, Runner, load
 
 SLAB_INTERFACE_TOL = 0.01  # |T_i - T_i exact| / |T2 - T1|
@@ -91,13 +97,25 @@ def run_slabs(spacing: float = 0.01) -> Result:
     return res
 
 
-def run_held_wall(spacing: float = 0.01) -> Result:
-    """A wall held at T_w against a semi-infinite body at T0 (erfc profile)."""
-    case = load("heat", "held_wall", [f"particles.spacing={spacing}"])
+def run_held_wall(spacing: float = 0.01, name: str = "held_wall") -> Result:
+    """A wall held at T_w against a semi-infinite body at T0 (erfc profile), or
+    (``name="htc_wall"``) exchanging heat with T_w through a coefficient."""
+    case = load("heat", name, [f"particles.spacing={spacing}"])
     k, rc = _thermal(case, "body")
     t0 = float(case.bodies[0].initial.temperature)
-    tw = float(case.bodies[1].thermal.temperature)
+    wall = case.bodies[1].thermal
+    tw = float(wall.temperature)
     end = case.time.end
+    if wall.kind == "heat_transfer":
+        hc = wall.heat_transfer_coefficient
+
+        def profile(x):
+            return convective_wall_temperature(x, end, tw, t0, k / rc, hc, k)
+    else:
+
+        def profile(x):
+            return held_wall_temperature(x, end, tw, t0, k / rc)
+
     clock = time.perf_counter()
     run = Runner(case)
     h0 = float(np.dot(run.state.fluid["mass"], run.state.fluid["enthalpy"]))
@@ -105,12 +123,12 @@ def run_held_wall(spacing: float = 0.01) -> Result:
     runtime = time.perf_counter() - clock
     f = run.state.fluid
     x = f["x"][:, 0]
-    exact = held_wall_temperature(x, end, tw, t0, k / rc)
+    exact = profile(x)
     err = np.abs(f["temperature"] - exact) / abs(tw - t0)
     worst = int(np.argmax(err))
     gained = float(np.dot(f["mass"], f["enthalpy"])) - h0
     given = -run.state.counters["heat_into_walls"]
-    res = Result("held_wall", f"dx = {spacing:g}, t = {end:g} s", runtime=runtime)
+    res = Result(name, f"dx = {spacing:g}, t = {end:g} s", runtime=runtime)
     res.checks.append(
         Check(
             "temperature profile (every particle)",
@@ -128,14 +146,16 @@ def run_held_wall(spacing: float = 0.01) -> Result:
         )
     )
     xs, col = _columns(x, f["temperature"])
-    res.series = {"x": xs, "T": col, "exact": held_wall_temperature(xs, end, tw, t0, k / rc)}
+    res.series = {"x": xs, "T": col, "exact": profile(xs)}
     return res
 
 
 def _front(x: np.ndarray, fs: np.ndarray) -> float:
-    """Where the column mean of the solid fraction first reaches 0.5 along x."""
+    """Where the column mean of the solid fraction first crosses 0.5 along x (from
+    either side: melting from the wall or freezing on it)."""
     xs, col = _columns(x, fs)
-    k = int(np.argmax(col >= 0.5))
+    side = np.sign(col - 0.5)
+    k = int(np.argmax(side != side[0]))
     return float(xs[k - 1] + (0.5 - col[k - 1]) / (col[k] - col[k - 1]) * (xs[k] - xs[k - 1]))
 
 
@@ -182,6 +202,55 @@ def run_stefan(spacing: float = 0.01) -> Result:
             abs(lam_fit - lam) / lam,
             STEFAN_FRONT_TOL,
             detail=f"fit {lam_fit:.5f}, exact {lam:.6f}",
+        )
+    )
+    res.series = {"t": times, "front": fronts, "exact": exact}
+    return res
+
+
+def run_neumann(spacing: float = 0.01) -> Result:
+    """Two-phase Neumann problem, ice/water (VALIDATION.md 6c): the freezing front."""
+    case = load("heat", "neumann", [f"particles.spacing={spacing}"])
+    mat = case.materials["water"]
+    scale = 1.0e4  # the case's conductivities are the example's times this (its header)
+    k_s, k_l, c_s, c_l = 2.22 * scale, 0.56 * scale, 2050.0, 4217.0
+    pc = mat.phase_change
+    t_m = pc.liquidus
+    t_w = float(case.bodies[1].thermal.temperature)
+    t_i = float(case.bodies[0].initial.temperature)
+    lam = neumann_lambda(k_s, k_l, c_s, c_l, mat.density, pc.latent_heat, t_w, t_m, t_i)
+    alpha_s = k_s / (mat.density * c_s)
+    end = case.time.end
+    times = end * np.array([0.25, 0.5, 0.75, 1.0])
+    clock = time.perf_counter()
+    run = Runner(case)
+    fronts = []
+    for t in times:
+        run.run_to(float(t))
+        f = run.state.fluid
+        fronts.append(_front(f["x"][:, 0], f["solid_fraction"]))
+    runtime = time.perf_counter() - clock
+    fronts = np.array(fronts)
+    root = np.sqrt(alpha_s * times)
+    lam_fit = float(np.dot(root, fronts) / np.dot(root, root)) / 2.0
+    exact = 2.0 * lam * root
+    res = Result("neumann", f"dx = {spacing:g}, ice/water", runtime=runtime)
+    res.checks.append(
+        Check(
+            "lambda from s ~ sqrt(t)",
+            abs(lam_fit - lam) / lam,
+            STEFAN_FRONT_TOL,
+            detail=f"fit {lam_fit:.5f}, exact {lam:.6f}; fronts "
+            + ", ".join(f"{s / spacing:.1f}" for s in fronts)
+            + " dx",
+        )
+    )
+    res.checks.append(
+        Check(
+            f"front at t = {end:g} s",
+            abs(fronts[-1] - exact[-1]) / exact[-1],
+            STEFAN_FRONT_TOL,
+            detail=f"s = {fronts[-1]:.5f} m, 2 lambda sqrt(alpha_s t) = {exact[-1]:.5f} m",
         )
     )
     res.series = {"t": times, "front": fronts, "exact": exact}

@@ -58,6 +58,11 @@ BAD_OVERRIDES = [
         "output.fields[0]: field 'solid_fraction' needs heat",
     ),
     (
+        "newtonian_viscosity_field",
+        ["output.fields=[velocity, viscosity]"],
+        "output.fields[1]: field 'viscosity' needs a viscosity law",
+    ),
+    (
         "heat_off_initial_temperature",
         ["bodies[0].initial.temperature=300"],
         "bodies[0].initial.temperature: material 'water' has no thermal key: its temperature"

@@ -68,9 +68,9 @@ def test_wall_reaction_balances_fluid_wall_accelerations(boundary):
         pressures[1],
         np.zeros(n),
         acc,
-        (np.zeros((0, dim)), np.zeros(0), np.zeros((0, dim, dim))),
         np.zeros(n),
-        (False, False),
+        None,
+        None,
     )
     on_fluid = (fluid["mass"][:, None] * acc).sum(axis=0)
     on_wall = sim.state.wall["force"].sum(axis=0)
