@@ -185,18 +185,22 @@ def _wall_thermal_checks(case: Case) -> list[tuple[Loc, str]]:
     ]
 
 
-def _thermal_field_checks(case: Case) -> list[tuple[Loc, str]]:
-    """Frame and probe fields of heat (temperature, ...) need heat on."""
-    if _thermal_materials(case):
-        return []
+def _requested_fields(case: Case) -> list[tuple[Loc, str]]:
+    """(key path, field name) of every frame field and point-probe field asked for."""
     requests: list[tuple[Loc, list[str]]] = [(("output", "fields"), case.output.fields)]
     for i, probe in enumerate(case.probes):
         if probe.type == "point":
             requests.append((("probes", i, "fields"), probe.fields))
+    return [(loc + (j,), name) for loc, names in requests for j, name in enumerate(names)]
+
+
+def _thermal_field_checks(case: Case) -> list[tuple[Loc, str]]:
+    """Frame and probe fields of heat (temperature, ...) need heat on."""
+    if _thermal_materials(case):
+        return []
     return [
-        (loc + (j,), f"field {name!r} needs heat, but {_HEAT_OFF}")
-        for loc, names in requests
-        for j, name in enumerate(names)
+        (loc, f"field {name!r} needs heat, but {_HEAT_OFF}")
+        for loc, name in _requested_fields(case)
         if name in THERMAL_FIELDS
     ]
 
@@ -223,18 +227,13 @@ def _rheology_field_checks(case: Case) -> list[tuple[Loc, str]]:
     """The viscosity and shear_rate fields exist only with a viscosity law."""
     if has_viscosity_law(case):
         return []
-    requests: list[tuple[Loc, list[str]]] = [(("output", "fields"), case.output.fields)]
-    for i, probe in enumerate(case.probes):
-        if probe.type == "point":
-            requests.append((("probes", i, "fields"), probe.fields))
     return [
         (
-            loc + (j,),
+            loc,
             f"field {name!r} needs a viscosity law (every material's viscosity is a"
             " constant number, which the case file already states)",
         )
-        for loc, names in requests
-        for j, name in enumerate(names)
+        for loc, name in _requested_fields(case)
         if name in RHEOLOGY_FIELDS
     ]
 

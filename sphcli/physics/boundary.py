@@ -66,7 +66,7 @@ from numba import njit, prange
 from sphcli.physics.fluid import tait_pressure
 from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import FieldSpec, PhysicsModule
-from sphcli.physics.pairs import cell_coords, neighbour_cell
+from sphcli.physics.pairs import cell_coords, neighbour_row
 
 WALL_FORCE = 0
 DYNAMIC_PARTICLES = 1
@@ -166,23 +166,27 @@ def wall_continuity(axes, wall, fluid, cells, grid, kern, drho_w):
     for k in prange(n):
         cx, cy, cz = cell_coords(cell_of_w[k], ncell)
         dr = 0.0
-        for o in range(offsets.shape[0]):
-            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, grid)
+        for row in range(offsets.shape[0]):
+            ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(
+                row, cx, cy, cz, grid, fcell_start
+            )
             if not ok:
                 continue
-            for slot in range(fcell_start[c], fcell_start[c + 1]):
-                i = fcell_order[slot]
-                rx = xw[k, 0] - xf[i, 0] + sx
-                ry = xw[k, 1] - xf[i, 1] + sy
-                rz = (xw[k, 2] - xf[i, 2] + sz) if three else 0.0
-                r2 = rx * rx + ry * ry + rz * rz
-                if r2 >= support2:
-                    continue
-                _, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
-                ux = vw[k, 0] - vf[i, 0]
-                uy = vw[k, 1] - vf[i, 1]
-                uz = (vw[k, 2] - vf[i, 2]) if three else 0.0
-                dr += massf[i] * (ux * rx + uy * ry + uz * rz) * f
+            for part in range(2):
+                lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
+                for slot in range(lo, hi):
+                    i = fcell_order[slot]
+                    rx = xw[k, 0] - xf[i, 0] + sx
+                    ry = xw[k, 1] - xf[i, 1] + sy
+                    rz = (xw[k, 2] - xf[i, 2] + sz) if three else 0.0
+                    r2 = rx * rx + ry * ry + rz * rz
+                    if r2 >= support2:
+                        continue
+                    _, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
+                    ux = vw[k, 0] - vf[i, 0]
+                    uy = vw[k, 1] - vf[i, 1]
+                    uz = (vw[k, 2] - vf[i, 2]) if three else 0.0
+                    dr += massf[i] * (ux * rx + uy * ry + uz * rz) * f
         drho_w[k] = dr
 
 
@@ -254,80 +258,84 @@ def fluid_wall_rates(
         fx = 0.0
         fy = 0.0
         fz = 0.0
-        for o in range(offsets.shape[0]):
-            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, grid)
+        for row in range(offsets.shape[0]):
+            ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(
+                row, cx, cy, cz, grid, wcell_start
+            )
             if not ok:
                 continue
-            for slot in range(wcell_start[c], wcell_start[c + 1]):
-                k = wcell_order[slot]
-                rx = x[i, 0] - xw[k, 0] + sx
-                ry = x[i, 1] - xw[k, 1] + sy
-                rz = (x[i, 2] - xw[k, 2] + sz) if three else 0.0
-                r2 = rx * rx + ry * ry + rz * rz
-                if r2 >= support2:
-                    continue
-                w, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
-                mk = massw[k]
-                inv = 1.0 / (r2 + eta2)
-                # relative velocity to the wall itself (continuity, artificial viscosity)
-                ux = v[i, 0] - vw[k, 0]
-                uy = v[i, 1] - vw[k, 1]
-                uz = (v[i, 2] - vw[k, 2]) if three else 0.0
-                ur = ux * rx + uy * ry + uz * rz
-                nz = normal[k, 2] if three else 0.0
-                proj = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz
-                side, depth_k = wall_side(proj, depth[k], back[k])
-                dist = side * proj - depth_k
-                dynamic = method[k] == DYNAMIC_PARTICLES
-                coef, wpsi, rhok = fluid_wall_pair(
-                    dynamic,
-                    slip[k] == 0,
-                    p_over_rho2[i],
-                    p_over_rho2_w[k],
-                    rhoi,
-                    rhow[k],
-                    ci,
-                    visc,
-                    depth_k,
-                    dist,
-                    ur,
-                    inv,
-                    w,
-                    r0,
-                    force_d,
-                    alpha,
-                    xi,
-                    h,
-                )
-                if dynamic:
-                    dr += mk * ur * f
-                else:
-                    wsum += w
-                    fx += side * wpsi * normal[k, 0]
-                    fy += side * wpsi * normal[k, 1]
-                    fz += side * wpsi * nz
-                g = mk * coef * f
-                ax -= g * rx
-                ay -= g * ry
-                az -= g * rz
-                if shift_out is not None:
-                    vk = mk / rhok
-                    ks += vk * w
-                    gcx += vk * f * rx
-                    gcy += vk * f * ry
-                    gcz += vk * f * rz
-                if grad_v is not None and slip[k] == 0:
-                    # v_k - v_a = -beta (v_a - v_w), u = v_a - v_w
-                    vb = -(1.0 + depth_k / max(dist, 0.5 * r0)) * mk / rhok * f
-                    g00 += vb * ux * rx
-                    g01 += vb * ux * ry
-                    g02 += vb * ux * rz
-                    g10 += vb * uy * rx
-                    g11 += vb * uy * ry
-                    g12 += vb * uy * rz
-                    g20 += vb * uz * rx
-                    g21 += vb * uz * ry
-                    g22 += vb * uz * rz
+            for part in range(2):
+                lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
+                for slot in range(lo, hi):
+                    k = wcell_order[slot]
+                    rx = x[i, 0] - xw[k, 0] + sx
+                    ry = x[i, 1] - xw[k, 1] + sy
+                    rz = (x[i, 2] - xw[k, 2] + sz) if three else 0.0
+                    r2 = rx * rx + ry * ry + rz * rz
+                    if r2 >= support2:
+                        continue
+                    w, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
+                    mk = massw[k]
+                    inv = 1.0 / (r2 + eta2)
+                    # relative velocity to the wall itself (continuity, artificial viscosity)
+                    ux = v[i, 0] - vw[k, 0]
+                    uy = v[i, 1] - vw[k, 1]
+                    uz = (v[i, 2] - vw[k, 2]) if three else 0.0
+                    ur = ux * rx + uy * ry + uz * rz
+                    nz = normal[k, 2] if three else 0.0
+                    proj = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz
+                    side, depth_k = wall_side(proj, depth[k], back[k])
+                    dist = side * proj - depth_k
+                    dynamic = method[k] == DYNAMIC_PARTICLES
+                    coef, wpsi, rhok = fluid_wall_pair(
+                        dynamic,
+                        slip[k] == 0,
+                        p_over_rho2[i],
+                        p_over_rho2_w[k],
+                        rhoi,
+                        rhow[k],
+                        ci,
+                        visc,
+                        depth_k,
+                        dist,
+                        ur,
+                        inv,
+                        w,
+                        r0,
+                        force_d,
+                        alpha,
+                        xi,
+                        h,
+                    )
+                    if dynamic:
+                        dr += mk * ur * f
+                    else:
+                        wsum += w
+                        fx += side * wpsi * normal[k, 0]
+                        fy += side * wpsi * normal[k, 1]
+                        fz += side * wpsi * nz
+                    g = mk * coef * f
+                    ax -= g * rx
+                    ay -= g * ry
+                    az -= g * rz
+                    if shift_out is not None:
+                        vk = mk / rhok
+                        ks += vk * w
+                        gcx += vk * f * rx
+                        gcy += vk * f * ry
+                        gcz += vk * f * rz
+                    if grad_v is not None and slip[k] == 0:
+                        # v_k - v_a = -beta (v_a - v_w), u = v_a - v_w
+                        vb = -(1.0 + depth_k / max(dist, 0.5 * r0)) * mk / rhok * f
+                        g00 += vb * ux * rx
+                        g01 += vb * ux * ry
+                        g02 += vb * ux * rz
+                        g10 += vb * uy * rx
+                        g11 += vb * uy * ry
+                        g12 += vb * uy * rz
+                        g20 += vb * uz * rx
+                        g21 += vb * uz * ry
+                        g22 += vb * uz * rz
         if grad_v is not None:
             grad_v[i, 0, 0] += g00
             grad_v[i, 0, 1] += g01
@@ -390,62 +398,66 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
         fx = 0.0
         fy = 0.0
         fz = 0.0
-        for o in range(offsets.shape[0]):
-            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, grid)
+        for row in range(offsets.shape[0]):
+            ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(
+                row, cx, cy, cz, grid, fcell_start
+            )
             if not ok:
                 continue
-            for slot in range(fcell_start[c], fcell_start[c + 1]):
-                i = fcell_order[slot]
-                # r_ak = x_a - x_k, as seen from the fluid particle
-                rx = x[i, 0] - xw[k, 0] - sx
-                ry = x[i, 1] - xw[k, 1] - sy
-                rz = (x[i, 2] - xw[k, 2] - sz) if three else 0.0
-                r2 = rx * rx + ry * ry + rz * rz
-                if r2 >= support2:
-                    continue
-                w, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
-                mi = material[i]
-                rhoi = rho[i]
-                visc = 2.0 * viscosity[mi]
-                if mu is not None:
-                    visc = 2.0 * mu[i]
-                inv = 1.0 / (r2 + eta2)
-                ux = v[i, 0] - vw[k, 0]
-                uy = v[i, 1] - vw[k, 1]
-                uz = (v[i, 2] - vw[k, 2]) if three else 0.0
-                ur = ux * rx + uy * ry + uz * rz
-                proj = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz
-                side, depth_k = wall_side(proj, depth[k], back[k])
-                dist = side * proj - depth_k
-                coef, wpsi, _ = fluid_wall_pair(
-                    method[k] == DYNAMIC_PARTICLES,
-                    slip[k] == 0,
-                    p_over_rho2[i],
-                    p_over_rho2_w[k],
-                    rhoi,
-                    rhow[k],
-                    sound_speed[mi],
-                    visc,
-                    depth_k,
-                    dist,
-                    ur,
-                    inv,
-                    w,
-                    r0,
-                    force_d,
-                    alpha,
-                    xi,
-                    h,
-                )
-                if wpsi != 0.0 and wall_weight[i] > 0.0:
-                    share = side * mass[i] * wpsi / wall_weight[i]
-                    fx -= share * normal[k, 0]
-                    fy -= share * normal[k, 1]
-                    fz -= share * nz
-                g = mass[i] * mk * coef * f
-                fx += g * rx
-                fy += g * ry
-                fz += g * rz
+            for part in range(2):
+                lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
+                for slot in range(lo, hi):
+                    i = fcell_order[slot]
+                    # r_ak = x_a - x_k, as seen from the fluid particle
+                    rx = x[i, 0] - xw[k, 0] - sx
+                    ry = x[i, 1] - xw[k, 1] - sy
+                    rz = (x[i, 2] - xw[k, 2] - sz) if three else 0.0
+                    r2 = rx * rx + ry * ry + rz * rz
+                    if r2 >= support2:
+                        continue
+                    w, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
+                    mi = material[i]
+                    rhoi = rho[i]
+                    visc = 2.0 * viscosity[mi]
+                    if mu is not None:
+                        visc = 2.0 * mu[i]
+                    inv = 1.0 / (r2 + eta2)
+                    ux = v[i, 0] - vw[k, 0]
+                    uy = v[i, 1] - vw[k, 1]
+                    uz = (v[i, 2] - vw[k, 2]) if three else 0.0
+                    ur = ux * rx + uy * ry + uz * rz
+                    proj = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz
+                    side, depth_k = wall_side(proj, depth[k], back[k])
+                    dist = side * proj - depth_k
+                    coef, wpsi, _ = fluid_wall_pair(
+                        method[k] == DYNAMIC_PARTICLES,
+                        slip[k] == 0,
+                        p_over_rho2[i],
+                        p_over_rho2_w[k],
+                        rhoi,
+                        rhow[k],
+                        sound_speed[mi],
+                        visc,
+                        depth_k,
+                        dist,
+                        ur,
+                        inv,
+                        w,
+                        r0,
+                        force_d,
+                        alpha,
+                        xi,
+                        h,
+                    )
+                    if wpsi != 0.0 and wall_weight[i] > 0.0:
+                        share = side * mass[i] * wpsi / wall_weight[i]
+                        fx -= share * normal[k, 0]
+                        fy -= share * normal[k, 1]
+                        fz -= share * nz
+                    g = mass[i] * mk * coef * f
+                    fx += g * rx
+                    fy += g * ry
+                    fz += g * rz
         force[k, 0] = fx
         force[k, 1] = fy
         if three:

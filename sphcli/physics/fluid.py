@@ -51,7 +51,7 @@ from numba import njit, prange
 
 from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import FieldSpec, PhysicsModule
-from sphcli.physics.pairs import cell_coords, neighbour_cell
+from sphcli.physics.pairs import cell_coords, neighbour_row
 from sphcli.physics.shifting import SURFACE_KERNEL_SUM, apply_shifting, shifting_coefficient
 from sphcli.physics.timestep import max_norms, stable_dt_limit
 
@@ -171,83 +171,87 @@ def fluid_fluid_rates(
         g20 = 0.0
         g21 = 0.0
         g22 = 0.0
-        for o in range(offsets.shape[0]):
-            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, grid)
+        for row in range(offsets.shape[0]):
+            ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(
+                row, cx, cy, cz, grid, cell_start
+            )
             if not ok:
                 continue
-            for s in range(cell_start[c], cell_start[c + 1]):
-                j = cell_order[s]
-                if j == i:
-                    continue
-                rx = xi0 - x[j, 0] + sx
-                ry = xi1 - x[j, 1] + sy
-                rz = (xi2 - x[j, 2] + sz) if three else 0.0
-                r2 = rx * rx + ry * ry + rz * rz
-                if r2 >= support2:
-                    continue
-                w, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
-                mj = mass[j]
-                rhoj = rho[j]
-                ux = vi0 - v[j, 0]
-                uy = vi1 - v[j, 1]
-                uz = (vi2 - v[j, 2]) if three else 0.0
-                ur = ux * rx + uy * ry + uz * rz
-                inv = 1.0 / (r2 + eta2)
-                dr += mj * ur * f
-                if diffusive:
-                    # delta-SPH with the hydrostatic part removed
-                    grh = gravity[0] * rx + gravity[1] * ry + gravity[2] * rz
-                    psi = (2.0 * (pi_ - p[j]) - (rhoi + rhoj) * grh) * inv_c2
-                    dr += diff * (mj / rhoj) * psi * r2 * f * inv
-                if grad_v is not None or shift_out is not None:
-                    vj = mj / rhoj
-                    gx = vj * f * rx
-                    gy = vj * f * ry
-                    gz = vj * f * rz
-                    # ux = v_a - v_b, so v_b - v_a = -u
-                    g00 -= ux * gx
-                    g01 -= ux * gy
-                    g02 -= ux * gz
-                    g10 -= uy * gx
-                    g11 -= uy * gy
-                    g12 -= uy * gz
-                    g20 -= uz * gx
-                    g21 -= uz * gy
-                    g22 -= uz * gz
-                    if shift_out is not None:
-                        ks += vj * w
-                        rr = w / w_dx
-                        anti = 1.0 + 0.2 * rr * rr * rr * rr
-                        gcx += anti * gx
-                        gcy += anti * gy
-                        gcz += anti * gz
-                        drj = rhoj - rhoi
-                        grx += drj * gx
-                        gry += drj * gy
-                        grz += drj * gz
-                if heat is not None:
-                    # Cleary & Monaghan (1999); 0 when either particle has k = 0
-                    cond_j = heat[1][j]
-                    cond_ij = 4.0 * cond_i * cond_j / max(cond_i + cond_j, 1e-300)
-                    heat_sum += mj / rhoj * cond_ij * (temp_i - heat[0][j]) * f * r2 * inv
-                # pressure, artificial and Cleary viscosity
-                coef = pri + p_over_rho2[j]
-                # approaching pairs only, written without a branch: in a developed
-                # flow the sign of ur is random, and the mispredicted jump cost 26 %
-                # of this pass (benchmark case a after 700 steps)
-                cbar = 0.5 * (ci + sound_speed[material[j]])
-                coef -= alpha * cbar * h * min(ur, 0.0) * inv * 2.0 / (rhoi + rhoj)
-                if viscous:
-                    if mu is not None:
-                        # the seed's harmonic mean of the particles' own viscosities
-                        mu2 = 4.0 * mui * mu[j] / max(mui + mu[j], 1e-300)
-                    else:
-                        mu2 = visc_pair[mi, material[j]]
-                    coef -= xi * mu2 / (rhoi * rhoj) * ur * inv
-                g = mj * coef * f
-                ax -= g * rx
-                ay -= g * ry
-                az -= g * rz
+            for part in range(2):
+                lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
+                for s in range(lo, hi):
+                    j = cell_order[s]
+                    if j == i:
+                        continue
+                    rx = xi0 - x[j, 0] + sx
+                    ry = xi1 - x[j, 1] + sy
+                    rz = (xi2 - x[j, 2] + sz) if three else 0.0
+                    r2 = rx * rx + ry * ry + rz * rz
+                    if r2 >= support2:
+                        continue
+                    w, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
+                    mj = mass[j]
+                    rhoj = rho[j]
+                    ux = vi0 - v[j, 0]
+                    uy = vi1 - v[j, 1]
+                    uz = (vi2 - v[j, 2]) if three else 0.0
+                    ur = ux * rx + uy * ry + uz * rz
+                    inv = 1.0 / (r2 + eta2)
+                    dr += mj * ur * f
+                    if diffusive:
+                        # delta-SPH with the hydrostatic part removed
+                        grh = gravity[0] * rx + gravity[1] * ry + gravity[2] * rz
+                        psi = (2.0 * (pi_ - p[j]) - (rhoi + rhoj) * grh) * inv_c2
+                        dr += diff * (mj / rhoj) * psi * r2 * f * inv
+                    if grad_v is not None or shift_out is not None:
+                        vj = mj / rhoj
+                        gx = vj * f * rx
+                        gy = vj * f * ry
+                        gz = vj * f * rz
+                        # ux = v_a - v_b, so v_b - v_a = -u
+                        g00 -= ux * gx
+                        g01 -= ux * gy
+                        g02 -= ux * gz
+                        g10 -= uy * gx
+                        g11 -= uy * gy
+                        g12 -= uy * gz
+                        g20 -= uz * gx
+                        g21 -= uz * gy
+                        g22 -= uz * gz
+                        if shift_out is not None:
+                            ks += vj * w
+                            rr = w / w_dx
+                            anti = 1.0 + 0.2 * rr * rr * rr * rr
+                            gcx += anti * gx
+                            gcy += anti * gy
+                            gcz += anti * gz
+                            drj = rhoj - rhoi
+                            grx += drj * gx
+                            gry += drj * gy
+                            grz += drj * gz
+                    if heat is not None:
+                        # Cleary & Monaghan (1999); 0 when either particle has k = 0
+                        cond_j = heat[1][j]
+                        cond_ij = 4.0 * cond_i * cond_j / max(cond_i + cond_j, 1e-300)
+                        heat_sum += mj / rhoj * cond_ij * (temp_i - heat[0][j]) * f * r2 * inv
+                    # pressure, artificial and Cleary viscosity
+                    coef = pri + p_over_rho2[j]
+                    # approaching pairs only, written without a branch: in a developed
+                    # flow the sign of ur is random, and the mispredicted jump cost 26 %
+                    # of this pass (benchmark case a after 700 steps)
+                    cbar = 0.5 * (ci + sound_speed[material[j]])
+                    coef -= alpha * cbar * h * min(ur, 0.0) * inv * 2.0 / (rhoi + rhoj)
+                    if viscous:
+                        if mu is not None:
+                            # the seed's harmonic mean of the particles' own viscosities
+                            mu2 = 4.0 * mui * mu[j] / max(mui + mu[j], 1e-300)
+                        else:
+                            mu2 = visc_pair[mi, material[j]]
+                        coef -= xi * mu2 / (rhoi * rhoj) * ur * inv
+                    g = mj * coef * f
+                    ax -= g * rx
+                    ay -= g * ry
+                    az -= g * rz
         drho[i] = dr
         if dH is not None:
             dH[i] = heat_sum / rhoi

@@ -3,21 +3,22 @@
 The pair loops visit, for particle i in cell (cx, cy, cz), the 3^d cells around it.
 This is the one place that loop is written: every pair kernel runs
 
-    for o in range(offsets.shape[0]):
-        c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, grid)
+    for row in range(rows.shape[0]):
+        ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(row, cx, cy, cz, grid, cell_start)
         if not ok:
             continue
-        for slot in range(cell_start[c], cell_start[c + 1]):
-            j = cell_order[slot]          # r_ij = x_i - x_j + (sx, sy, sz)
+        for part in range(2):
+            lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
+            for slot in range(lo, hi):
+                j = cell_order[slot]      # r_ij = x_i - x_j + (sx, sy, sz)
 
-``neighbour_cell`` turns stencil offset ``o`` (0 .. 3^d - 1) into the flat index of
-that neighbour cell, or reports that it lies outside a non-periodic grid; on a periodic
-axis it returns the shift to add to the separation x_i - x_j so that the nearest image
-is used (``wrap_cell``, per axis).
+``neighbour_row`` gives a row of 3 neighbour cells (3 rows in 2D, 9 in 3D) as slot
+ranges; on a periodic axis it returns the shift to add to the separation x_i - x_j
+so that the nearest image is used (``wrap_cell``, per axis).
 
 Arguments that travel together are tuples built once (``SolverConfig``): a kernel gets
 ``kern = (kernel id, h, sigma_d / h^d, support radius)`` and ``grid = (ncell, period,
-offsets)`` (``stencil_offsets``).
+rows)`` (``stencil_offsets``).
 Two numba 0.68 pitfalls of tuples of arrays in parallel kernels, both seen here (the
 writes inside ``prange`` are silently lost; reads are fine): an output must not travel
 in a tuple whose members all have one type (a UniTuple), and an output tuple must be
@@ -42,24 +43,46 @@ def pair_axes(dim: int) -> tuple[int, ...]:
 
 
 def stencil_offsets(dim: int) -> np.ndarray:
-    """The (3^d, 3) int64 cell offsets of a neighbourhood, x fastest (z = 0 in 2D): the
-    third member of the ``grid`` tuple, so ``neighbour_cell`` reads its offsets instead
-    of dividing the stencil index (integer division in this loop cost 12 % of the fluid
-    pass of benchmark case a)."""
+    """The (3^(d-1), 2) int64 (y, z) offsets of the rows of a neighbourhood (z = 0 in
+    2D): the third member of the ``grid`` tuple (``neighbour_row``)."""
     zs = (-1, 0, 1) if dim == 3 else (0,)
-    rows = [(ox, oy, oz) for oz in zs for oy in (-1, 0, 1) for ox in (-1, 0, 1)]
-    return np.array(rows, dtype=np.int64)
+    return np.array([(oy, oz) for oz in zs for oy in (-1, 0, 1)], dtype=np.int64)
 
 
 @njit(cache=True, inline="always")
-def neighbour_cell(o, cx, cy, cz, grid):
-    """(flat cell index, shift x, shift y, shift z [m], inside) of stencil offset ``o``
-    of cell (cx, cy, cz); ``grid`` = (ncell, period, offsets), o < len(offsets)."""
-    ncell, period, offsets = grid
-    kx, sx, okx = wrap_cell(cx + offsets[o, 0], ncell[0], period[0])
-    ky, sy, oky = wrap_cell(cy + offsets[o, 1], ncell[1], period[1])
-    kz, sz, okz = wrap_cell(cz + offsets[o, 2], ncell[2], period[2])
-    return kx + ncell[0] * (ky + ncell[1] * kz), sx, sy, sz, okx and oky and okz
+def neighbour_row(r, cx, cy, cz, grid, cell_start):
+    """Row ``r`` of the neighbourhood of cell (cx, cy, cz): the cells x = cx - 1 ..
+    cx + 1 at the row's y and z offset, as slot ranges of ``cell_start``.
+
+    Returns (inside, shift y, shift z, lo0, hi0, shift x0, lo1, hi1, shift x1): the
+    row's cells are contiguous in the cell list, so one range covers them, except on
+    a periodic x axis at its ends, where the wrapped cell is a second range with its
+    own shift (lo1 = hi1 when there is none). Visiting a row as one or two ranges, not
+    three cells, is what keeps the loop as fast as the three nested loops it replaced
+    (one range per neighbour cell cost 10 % of the fluid pass of benchmark case a).
+    """
+    ncell, period, rows = grid
+    ky, sy, oky = wrap_cell(cy + rows[r, 0], ncell[1], period[1])
+    kz, sz, okz = wrap_cell(cz + rows[r, 1], ncell[2], period[2])
+    nx = ncell[0]
+    base = nx * (ky + ncell[1] * kz)
+    first = max(cx - 1, 0)
+    last = min(cx + 1, nx - 1)
+    lo0 = cell_start[base + first]
+    hi0 = cell_start[base + last + 1]
+    lo1 = 0
+    hi1 = 0
+    sx1 = 0.0
+    if period[0] > 0.0:
+        if cx == 0:
+            lo1 = cell_start[base + nx - 1]
+            hi1 = cell_start[base + nx]
+            sx1 = period[0]
+        elif cx == nx - 1:
+            lo1 = cell_start[base]
+            hi1 = cell_start[base + 1]
+            sx1 = -period[0]
+    return oky and okz, sy, sz, lo0, hi0, 0.0, lo1, hi1, sx1
 
 
 @njit(cache=True, inline="always")

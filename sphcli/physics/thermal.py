@@ -68,7 +68,7 @@ from numba import njit, prange
 from sphcli.physics.boundary import wall_side
 from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import FieldSpec, PhysicsModule
-from sphcli.physics.pairs import cell_coords, neighbour_cell
+from sphcli.physics.pairs import cell_coords, neighbour_row
 
 ADIABATIC = 0
 HELD = 1
@@ -185,6 +185,19 @@ def build_enthalpy_table(materials: list[tuple]) -> EnthalpyTable:
     )
 
 
+@njit(cache=True, inline="always")
+def bracket(x, lo, hi, value):
+    """The index k in [lo, hi) with x[k] <= value < x[k + 1], by bisection of the
+    increasing ``x``; requires x[lo] < value < x[hi]."""
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if x[mid] <= value:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
 @njit(parallel=True, cache=True)
 def temperature_from_enthalpy(H, material, table, T_out, fs_out):
     """T and f_s of every particle from its H by inverting the material's H(T) table
@@ -204,12 +217,8 @@ def temperature_from_enthalpy(H, material, table, T_out, fs_out):
             T_out[i] = Tk[hi] + (h - Hk[hi]) / c_hi[m]
             fs_out[i] = fsk[hi]
             continue
-        while hi - lo > 1:
-            mid = (lo + hi) // 2
-            if Hk[mid] <= h:
-                lo = mid
-            else:
-                hi = mid
+        lo = bracket(Hk, lo, hi, h)
+        hi = lo + 1
         t = (h - Hk[lo]) / (Hk[hi] - Hk[lo])
         T_out[i] = Tk[lo] + t * (Tk[hi] - Tk[lo])
         fs_out[i] = fsk[lo] + t * (fsk[hi] - fsk[lo])
@@ -248,26 +257,30 @@ def conduction(axes, a, b, cells, grid, kern, eta2, same, accumulate, dH):
         if ki > 0.0:
             cx, cy, cz = cell_coords(cell_of[i], ncell)
             Ti = Ta[i]
-            for o in range(offsets.shape[0]):
-                c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, grid)
+            for row in range(offsets.shape[0]):
+                ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(
+                    row, cx, cy, cz, grid, cell_start
+                )
                 if not ok:
                     continue
-                for slot in range(cell_start[c], cell_start[c + 1]):
-                    j = cell_order[slot]
-                    if same and j == i:
-                        continue
-                    kj = kb[j]
-                    if kj <= 0.0:
-                        continue
-                    rx = xa[i, 0] - xb[j, 0] + sx
-                    ry = xa[i, 1] - xb[j, 1] + sy
-                    rz = (xa[i, 2] - xb[j, 2] + sz) if three else 0.0
-                    r2 = rx * rx + ry * ry + rz * rz
-                    if r2 >= support2:
-                        continue
-                    _, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
-                    kab = 4.0 * ki * kj / (ki + kj)
-                    total += mb[j] / rhob[j] * kab * (Ti - Tb[j]) * f * r2 / (r2 + eta2)
+                for part in range(2):
+                    lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
+                    for slot in range(lo, hi):
+                        j = cell_order[slot]
+                        if same and j == i:
+                            continue
+                        kj = kb[j]
+                        if kj <= 0.0:
+                            continue
+                        rx = xa[i, 0] - xb[j, 0] + sx
+                        ry = xa[i, 1] - xb[j, 1] + sy
+                        rz = (xa[i, 2] - xb[j, 2] + sz) if three else 0.0
+                        r2 = rx * rx + ry * ry + rz * rz
+                        if r2 >= support2:
+                            continue
+                        _, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
+                        kab = 4.0 * ki * kj / (ki + kj)
+                        total += mb[j] / rhob[j] * kab * (Ti - Tb[j]) * f * r2 / (r2 + eta2)
             total /= rhoa[i]
         if accumulate:
             dH[i] += total
@@ -299,33 +312,37 @@ def fluid_wall_heat(axes, fluid, wall, cells, grid, kern, eta2, r0, dH, lost):
         Ti = T[i]
         ki = k[i]
         total = 0.0
-        for o in range(offsets.shape[0]):
-            c, sx, sy, sz, ok = neighbour_cell(o, cx, cy, cz, grid)
+        for row in range(offsets.shape[0]):
+            ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(
+                row, cx, cy, cz, grid, wcell_start
+            )
             if not ok:
                 continue
-            for slot in range(wcell_start[c], wcell_start[c + 1]):
-                j = wcell_order[slot]
-                kind_j = kind[j]
-                if kind_j != HELD and kind_j != HEAT_TRANSFER:
-                    continue
-                rx = x[i, 0] - xw[j, 0] + sx
-                ry = x[i, 1] - xw[j, 1] + sy
-                rz = (x[i, 2] - xw[j, 2] + sz) if three else 0.0
-                r2 = rx * rx + ry * ry + rz * rz
-                if r2 >= support2:
-                    continue
-                _, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
-                nz = normal[j, 2] if three else 0.0
-                proj = rx * normal[j, 0] + ry * normal[j, 1] + rz * nz
-                side, depth_j = wall_side(proj, depth[j], back[j])
-                vol = massw[j] / rhow[j]
-                if kind_j == HELD:
-                    dist = side * proj - depth_j
-                    beta = 1.0 + depth_j / max(dist, 0.5 * r0)
-                    total += vol * 2.0 * ki * beta * (Ti - Tw[j]) * f * r2 / (r2 + eta2)
-                else:
-                    # -(2 / rho_a) h_c (T_a - T_w) S_a, S_a = -sum_k V_k (r_ak . n_k) F_ak
-                    total += 2.0 * hc[j] * (Ti - Tw[j]) * vol * side * proj * f
+            for part in range(2):
+                lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
+                for slot in range(lo, hi):
+                    j = wcell_order[slot]
+                    kind_j = kind[j]
+                    if kind_j != HELD and kind_j != HEAT_TRANSFER:
+                        continue
+                    rx = x[i, 0] - xw[j, 0] + sx
+                    ry = x[i, 1] - xw[j, 1] + sy
+                    rz = (x[i, 2] - xw[j, 2] + sz) if three else 0.0
+                    r2 = rx * rx + ry * ry + rz * rz
+                    if r2 >= support2:
+                        continue
+                    _, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
+                    nz = normal[j, 2] if three else 0.0
+                    proj = rx * normal[j, 0] + ry * normal[j, 1] + rz * nz
+                    side, depth_j = wall_side(proj, depth[j], back[j])
+                    vol = massw[j] / rhow[j]
+                    if kind_j == HELD:
+                        dist = side * proj - depth_j
+                        beta = 1.0 + depth_j / max(dist, 0.5 * r0)
+                        total += vol * 2.0 * ki * beta * (Ti - Tw[j]) * f * r2 / (r2 + eta2)
+                    else:
+                        # -(2 / rho_a) h_c (T_a - T_w) S_a, S_a = -sum_k V_k (r_ak . n_k) F_ak
+                        total += 2.0 * hc[j] * (Ti - Tw[j]) * vol * side * proj * f
         dH[i] += total / rho[i]
         lost[slot_a] = -mass[i] * total / rho[i]
 
@@ -420,13 +437,8 @@ def conductivity_from_temperature(T, material, table, k_out):
         if t >= Tk[hi]:
             k_out[i] = kk[hi]
             continue
-        while hi - lo > 1:
-            mid = (lo + hi) // 2
-            if Tk[mid] <= t:
-                lo = mid
-            else:
-                hi = mid
-        k_out[i] = kk[lo] + (t - Tk[lo]) / (Tk[hi] - Tk[lo]) * (kk[hi] - kk[lo])
+        lo = bracket(Tk, lo, hi, t)
+        k_out[i] = kk[lo] + (t - Tk[lo]) / (Tk[lo + 1] - Tk[lo]) * (kk[lo + 1] - kk[lo])
 
 
 @dataclass

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit, prange
 
-from sphcli.physics.pairs import cell_coords, neighbour_cell, stencil_offsets
+from sphcli.physics.pairs import cell_coords, stencil_offsets, wrap_cell
 
 
 @dataclass
@@ -134,17 +134,21 @@ class CellList:
 @njit(cache=True)
 def _mark_neighbourhoods(cell_start, grid, out):
     """out[c] = 1 for every cell c within one cell (wrapped on periodic axes) of a
-    cell that holds a particle; ``grid`` = (ncell, period, offsets)."""
-    ncell = grid[0]
-    offsets = grid[2]
+    cell that holds a particle; ``grid`` = (ncell, period, rows)."""
+    ncell, period, rows = grid
     for c in range(cell_start.shape[0] - 1):
         if cell_start[c + 1] == cell_start[c]:
             continue
         cx, cy, cz = cell_coords(c, ncell)
-        for o in range(offsets.shape[0]):
-            k, _, _, _, ok = neighbour_cell(o, cx, cy, cz, grid)
-            if ok:
-                out[k] = 1
+        for r in range(rows.shape[0]):
+            ky, _, oky = wrap_cell(cy + rows[r, 0], ncell[1], period[1])
+            kz, _, okz = wrap_cell(cz + rows[r, 1], ncell[2], period[2])
+            if not (oky and okz):
+                continue
+            for ox in range(-1, 2):
+                kx, _, okx = wrap_cell(cx + ox, ncell[0], period[0])
+                if okx:
+                    out[kx + ncell[0] * (ky + ncell[1] * kz)] = 1
 
 
 @njit(parallel=True, cache=True)
