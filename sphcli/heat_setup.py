@@ -18,6 +18,7 @@ from functools import partial
 import numpy as np
 
 from sphcli.case.expressions import evaluate_value
+from sphcli.case.heat import thermal_materials
 from sphcli.case.loader import CaseError
 from sphcli.case.models import Case
 from sphcli.io.tables import check_covers, read_property_table
@@ -36,7 +37,7 @@ from sphcli.solver.state import ParticleSet
 
 def heat_on(case: Case) -> bool:
     """Whether any material of the case carries heat."""
-    return any(getattr(m, "thermal", None) is not None for m in case.materials.values())
+    return bool(thermal_materials(case))
 
 
 def _error(case: Case, path: str, message: str) -> CaseError:
@@ -79,6 +80,17 @@ def _check_cover(case: Case, path: str, x: np.ndarray, starts) -> None:
             raise _error(case, path, str(exc)) from None
 
 
+def _property(case: Case, path: str, value, label: str, starts):
+    """A thermal property that is a number or a table of T: (the spec ``material_enthalpy``
+    and ``ConductivityTable`` take, its values), the table read and checked to cover the
+    numeric start temperatures ``starts``."""
+    if isinstance(value, int | float):
+        return float(value), np.array([float(value)])
+    spec = _table(case, f"{path}.file", value, ("temperature [K]", label))
+    _check_cover(case, f"{path}.file", spec[0], starts)
+    return spec, spec[1]
+
+
 def heat_config(case: Case, names: list[str]) -> HeatConfig:
     """The ``HeatConfig`` of the case's materials in table order ``names``."""
     starts = _start_temperatures(case)
@@ -92,14 +104,13 @@ def heat_config(case: Case, names: list[str]) -> HeatConfig:
             rigid.append(2.0)
             continue
         base = f"materials.{name}"
-        c = thermal.specific_heat
-        if isinstance(c, int | float):
-            c_spec, c_min = float(c), float(c)
-        else:
-            path = f"{base}.thermal.specific_heat.file"
-            c_spec = _table(case, path, c, ("temperature [K]", "specific heat [J/kg/K]"))
-            _check_cover(case, path, c_spec[0], starts.get(name, []))
-            c_min = float(np.min(c_spec[1]))
+        c_spec, c_values = _property(
+            case,
+            f"{base}.thermal.specific_heat",
+            thermal.specific_heat,
+            "specific heat [J/kg/K]",
+            starts.get(name, []),
+        )
         pc = mat.phase_change
         latent, solidus, liquidus, fs_spec, rigid_above = 0.0, None, None, None, 2.0
         if pc is not None:
@@ -126,17 +137,16 @@ def heat_config(case: Case, names: list[str]) -> HeatConfig:
             if pc.rigid_above is not None:
                 rigid_above = pc.rigid_above
         entries.append(material_enthalpy(c_spec, latent, solidus, liquidus, fs_spec))
-        k = thermal.conductivity
-        if isinstance(k, int | float):
-            k_spec, k_max = float(k), float(k)
-        else:
-            path = f"{base}.thermal.conductivity.file"
-            k_spec = _table(case, path, k, ("temperature [K]", "conductivity [W/m/K]"))
-            _check_cover(case, path, k_spec[0], starts.get(name, []))
-            k_max = float(np.max(k_spec[1]))
+        k_spec, k_values = _property(
+            case,
+            f"{base}.thermal.conductivity",
+            thermal.conductivity,
+            "conductivity [W/m/K]",
+            starts.get(name, []),
+        )
         conductivity.append(k_spec)
         rigid.append(rigid_above)
-        alpha = max(alpha, k_max / (mat.density * c_min))
+        alpha = max(alpha, float(np.max(k_values)) / (mat.density * float(np.min(c_values))))
     return HeatConfig(
         build_enthalpy_table(entries), ConductivityTable.build(conductivity), np.array(rigid), alpha
     )

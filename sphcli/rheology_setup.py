@@ -48,14 +48,9 @@ def _law_spec(case: Case, name: str, mat) -> dict | float:
     return spec
 
 
-def rheology_on(case: Case) -> bool:
-    """Whether any fluid material needs the per-particle viscosity."""
-    return has_viscosity_law(case)
-
-
 def add_rheology_module(case: Case, config: SolverConfig) -> None:
     """Viscosity laws on: their table and module in ``config`` (no-op without laws)."""
-    if not rheology_on(case):
+    if not has_viscosity_law(case):
         return
     names = config.materials.names
     specs = [_law_spec(case, name, case.materials[name]) for name in names]

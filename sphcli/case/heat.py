@@ -127,7 +127,7 @@ WallThermal = Annotated[
 # ---------------------------------------------------------------------------- checks
 
 
-def _thermal_materials(case: Case) -> set[str]:
+def thermal_materials(case: Case) -> set[str]:
     """Names of the materials with ``thermal``: heat is on when there is one."""
     return {
         name for name, mat in case.materials.items() if getattr(mat, "thermal", None) is not None
@@ -138,7 +138,7 @@ def _temperature_issue(case: Case, material: str, given: bool, what: str) -> str
     """What is wrong with the temperature of a body or inlet of ``material``, if anything."""
     if material not in case.materials:
         return None  # reported as an unknown material
-    if material in _thermal_materials(case):
+    if material in thermal_materials(case):
         return None if given else f"material {material!r} has thermal: give {what}"
     if given:
         return (
@@ -176,7 +176,7 @@ _HEAT_OFF = "heat is off: no material has a thermal key"
 
 def _wall_thermal_checks(case: Case) -> list[tuple[Loc, str]]:
     """A wall's ``thermal`` needs heat on."""
-    if _thermal_materials(case):
+    if thermal_materials(case):
         return []
     return [
         (("bodies", i, "thermal"), f"{_HEAT_OFF} (add thermal to a material, or remove this key)")
@@ -196,7 +196,7 @@ def _requested_fields(case: Case) -> list[tuple[Loc, str]]:
 
 def _thermal_field_checks(case: Case) -> list[tuple[Loc, str]]:
     """Frame and probe fields of heat (temperature, ...) need heat on."""
-    if _thermal_materials(case):
+    if thermal_materials(case):
         return []
     return [
         (loc, f"field {name!r} needs heat, but {_HEAT_OFF}")

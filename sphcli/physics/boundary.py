@@ -577,7 +577,7 @@ class WallModule(PhysicsModule):
         cfg = sim.config
         fluid = sim.state.fluid
         wall = sim.state.wall
-        near = np.flatnonzero(sim.wall_near[sim.fluid_cells.cell_of])
+        near = sim.fluid_near_walls
         wall_consts, mats = self._consts(sim)
         fluid_wall_rates(
             sim.axes,

@@ -474,7 +474,10 @@ class HeatModule(PhysicsModule):
         self.conducting = "thermal_kind" in wall and bool(
             np.any(wall["thermal_kind"] == CONDUCTING)
         )
-        self.wall_terms = "thermal_kind" in wall and bool(np.any(wall["thermal_kind"] != ADIABATIC))
+        #: held or heat-transfer wall particles exist (fluid_wall_heat)
+        self.wall_terms = "thermal_kind" in wall and bool(
+            np.any((wall["thermal_kind"] == HELD) | (wall["thermal_kind"] == HEAT_TRANSFER))
+        )
         self.freezing = bool(np.any(heat.rigid_above <= 1.0))
         self._table = heat.table_tuple()
         self._conductivity = heat.conductivity.as_tuple()
@@ -533,7 +536,7 @@ class HeatModule(PhysicsModule):
         self._power = 0.0
         if self.wall_terms and len(fluid):
             wc = sim.wall_cells
-            near = np.flatnonzero(sim.wall_near[fc.cell_of])
+            near = sim.fluid_near_walls
             lost = np.empty(len(near))
             fluid_wall_heat(
                 sim.axes,

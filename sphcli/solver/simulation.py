@@ -137,6 +137,10 @@ class Simulation:
             #: per cell, 1 where a wall particle is within one cell
             self.wall_near = self.wall_cells.neighbourhood_occupied()
             self._walls_binned = True
+        if len(wall):
+            #: the fluid particles in cells with a wall particle near: the only ones
+            #: the fluid-wall passes visit (physics/boundary.py, physics/thermal.py)
+            self.fluid_near_walls = np.flatnonzero(self.wall_near[self.fluid_cells.cell_of])
 
     # --- rates ----------------------------------------------------------------
     def evaluate_rates(self, time: float) -> None:

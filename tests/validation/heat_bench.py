@@ -21,6 +21,8 @@ from analytic import (
 )
 from validation_bench import Check, Result, Runner, load
 
+from sphcli.physics.thermal import CONDUCTING
+
 SLAB_INTERFACE_TOL = 0.01  # |T_i - T_i exact| / |T2 - T1|
 SLAB_PROFILE_TOL = 0.02  # max |T - T exact| / |T2 - T1|
 HELD_PROFILE_TOL = 0.02
@@ -159,6 +161,26 @@ def _front(x: np.ndarray, fs: np.ndarray) -> float:
     return float(xs[k - 1] + (0.5 - col[k - 1]) / (col[k] - col[k - 1]) * (xs[k] - xs[k - 1]))
 
 
+def _front_series(case) -> tuple[np.ndarray, np.ndarray, float]:
+    """(times, fronts [m], wall seconds): the run sampled at a quarter, half,
+    three-quarters and all of its end time."""
+    times = case.time.end * np.array([0.25, 0.5, 0.75, 1.0])
+    clock = time.perf_counter()
+    run = Runner(case)
+    fronts = []
+    for t in times:
+        run.run_to(float(t))
+        f = run.state.fluid
+        fronts.append(_front(f["x"][:, 0], f["solid_fraction"]))
+    return times, np.array(fronts), time.perf_counter() - clock
+
+
+def _lambda_fit(times: np.ndarray, fronts: np.ndarray, alpha: float) -> float:
+    """lambda of s = 2 lambda sqrt(alpha t), least squares (s proportional to sqrt(t))."""
+    root = np.sqrt(alpha * times)
+    return float(np.dot(root, fronts) / np.dot(root, root)) / 2.0
+
+
 def run_stefan(spacing: float = 0.01) -> Result:
     """One-phase Stefan problem, St = 0.1 (VALIDATION.md 6b): the melting front."""
     case = load("heat", "stefan", [f"particles.spacing={spacing}"])
@@ -169,17 +191,7 @@ def run_stefan(spacing: float = 0.01) -> Result:
     tm = mat.phase_change.solidus
     st = float(mat.thermal.specific_heat) * (tw - tm) / mat.phase_change.latent_heat
     lam = stefan_lambda(st)
-    end = case.time.end
-    times = end * np.array([0.25, 0.5, 0.75, 1.0])
-    clock = time.perf_counter()
-    run = Runner(case)
-    fronts = []
-    for t in times:
-        run.run_to(float(t))
-        f = run.state.fluid
-        fronts.append(_front(f["x"][:, 0], f["solid_fraction"]))
-    runtime = time.perf_counter() - clock
-    fronts = np.array(fronts)
+    times, fronts, runtime = _front_series(case)
     exact = 2.0 * lam * np.sqrt(alpha * times)
     res = Result("stefan", f"dx = {spacing:g}, St = {st:g}", runtime=runtime)
     for t, s, e in zip(times, fronts, exact, strict=True):
@@ -193,9 +205,7 @@ def run_stefan(spacing: float = 0.01) -> Result:
                 detail=f"s = {s:.5f} m, 2 lambda sqrt(alpha t) = {e:.5f} m ({e / spacing:.1f} dx)",
             )
         )
-    # s proportional to sqrt(t): lambda from a least-squares fit of s against sqrt(t)
-    root = np.sqrt(alpha * times)
-    lam_fit = float(np.dot(root, fronts) / np.dot(root, root)) / 2.0
+    lam_fit = _lambda_fit(times, fronts, alpha)
     res.checks.append(
         Check(
             "lambda from s ~ sqrt(t)",
@@ -221,19 +231,9 @@ def run_neumann(spacing: float = 0.01) -> Result:
     lam = neumann_lambda(k_s, k_l, c_s, c_l, mat.density, pc.latent_heat, t_w, t_m, t_i)
     alpha_s = k_s / (mat.density * c_s)
     end = case.time.end
-    times = end * np.array([0.25, 0.5, 0.75, 1.0])
-    clock = time.perf_counter()
-    run = Runner(case)
-    fronts = []
-    for t in times:
-        run.run_to(float(t))
-        f = run.state.fluid
-        fronts.append(_front(f["x"][:, 0], f["solid_fraction"]))
-    runtime = time.perf_counter() - clock
-    fronts = np.array(fronts)
-    root = np.sqrt(alpha_s * times)
-    lam_fit = float(np.dot(root, fronts) / np.dot(root, root)) / 2.0
-    exact = 2.0 * lam * root
+    times, fronts, runtime = _front_series(case)
+    lam_fit = _lambda_fit(times, fronts, alpha_s)
+    exact = 2.0 * lam * np.sqrt(alpha_s * times)
     res = Result("neumann", f"dx = {spacing:g}, ice/water", runtime=runtime)
     res.checks.append(
         Check(
@@ -259,7 +259,7 @@ def run_neumann(spacing: float = 0.01) -> Result:
 
 def _die_energy(wall) -> float:
     """sum rho_die V c T of the conducting wall particles [J] (V = mass / rho)."""
-    die = wall["thermal_kind"] == 3
+    die = wall["thermal_kind"] == CONDUCTING
     volume = wall["mass"][die] / wall["rho"][die]
     return float(np.dot(wall["thermal_density"][die] * volume, wall["enthalpy"][die]))
 
