@@ -1,7 +1,7 @@
 #!/usr/bin/env python
 """Benchmarks of the sphcli solver (issue 5), against the yardstick of the same run.
 
-usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,h,b,c,s,f] [--json FILE]
+usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,h,b,c,s,d,f] [--json FILE]
                                [--stability] [--no-startup] [--no-tts] [--loop-seconds S]
 
 Cases
@@ -23,10 +23,14 @@ Cases
      H = 1 GPa) spinning, shearing and compressing (v = (50 y', -50 x' + 20 z', -100 z')
      about its centre, 1/s), no walls, no gravity; dx = 0.004 (27,000 particles). Its
      solid pass per particle against case f's fluid pass is the issue's cost bar (<= 2)
+  d  case s as a brittle solid: the same cube and motion with Grady-Kipp damage on the
+     steel (Weibull k = 1e30 m^-3, m = 6: the weakest flaw opens at a strain of 2.7e-5,
+     so flaws activate and damage grows in the timed steps); its damage pass per
+     particle against case s's solid pass is the cost of damage
   f  case s as water (c_s = 20 m/s, mu = 1e-3, v = (y', -x', 0)): the fluid pass of the
      same 3D lattice
   quick sizes: a at dx = 0.02 (6,818), b at dx = 0.038 (39,200), c at 30k and 100k,
-     s and f at dx = 0.006 (8,000)
+     s, d and f at dx = 0.006 (8,000)
 
 Every measurement runs in a fresh subprocess (this script with ``--child``): the case
 is built, a few warm-up steps compile (or load from the numba cache) the kernels, then
@@ -79,7 +83,17 @@ YS_KEY = "particle_steps_per_s"  # the yardstick's throughput field
 FRAME_INTERVAL = 0.02  # dam-break default output interval [simulated s]
 FRAME_FIELDS = ["velocity", "pressure", "density", "material"]
 G = 9.81
-PHASES = ("neighbours", "fluid", "walls", "heat", "rheology", "solid", "integrate", "reorder")
+PHASES = (
+    "neighbours",
+    "fluid",
+    "walls",
+    "heat",
+    "rheology",
+    "solid",
+    "damage",
+    "integrate",
+    "reorder",
+)
 PHASE_LABELS = {
     "neighbours": "neighbour search",
     "fluid": "rates (fluid)",
@@ -87,6 +101,7 @@ PHASE_LABELS = {
     "heat": "heat (conduction)",
     "rheology": "viscosity laws",
     "solid": "solids (stress, contact)",
+    "damage": "damage (flaws, growth)",
     "integrate": "integration",
     "reorder": "reorder",
     "other": "other (dt, exits, python)",
@@ -267,6 +282,15 @@ def case_s(dx: float, end: float = 1.0e-3) -> dict:
     return data
 
 
+def case_d(dx: float, end: float = 1.0e-3) -> dict:
+    """Case s with Grady-Kipp damage on the steel (docstring)."""
+    data = case_s(dx, end)
+    data["materials"]["block"]["damage"] = {"weibull_k": 1.0e30, "weibull_m": 6.0}
+    data["name"] = "bench_damaged_cube_3d"
+    data["description"] = "benchmark case d: case s with brittle damage"
+    return data
+
+
 def case_f(dx: float, end: float = 1.0) -> dict:
     """Case s as water: the fluid pass on the same lattice."""
     data = _cube(dx, end, _water(20.0, 1.0e-3), ["y-0.06", "-(x-0.06)", "0.0"])
@@ -275,13 +299,22 @@ def case_f(dx: float, end: float = 1.0) -> dict:
     return data
 
 
-CASE_BUILDERS = {"a": case_a, "h": case_h, "b": case_b, "c": case_c, "s": case_s, "f": case_f}
+CASE_BUILDERS = {
+    "a": case_a,
+    "h": case_h,
+    "b": case_b,
+    "c": case_c,
+    "s": case_s,
+    "d": case_d,
+    "f": case_f,
+}
 CASE_TITLES = {
     "a": "2D dam break (PySPH)",
     "h": "2D dam break with heat",
     "b": "3D SPHERIC bm 2",
     "c": "3D tank (scaling)",
     "s": "3D elastoplastic cube",
+    "d": "3D damaged cube (case s, brittle)",
     "f": "3D fluid cube (case s as water)",
 }
 
@@ -298,6 +331,7 @@ SIZES = {
             ("c", "~1M", 0.0085, 1_004_996),
         ],
         "s": [("s", "dx=0.004", 0.004, 27_000)],
+        "d": [("d", "dx=0.004", 0.004, 27_000)],
         "f": [("f", "dx=0.004", 0.004, 27_000)],
     },
     "quick": {
@@ -306,6 +340,7 @@ SIZES = {
         "b": [("b", "~40k", 0.038, 39_200)],
         "c": [("c", "~30k", 0.032, 31_480), ("c", "~100k", 0.02, 101_208)],
         "s": [("s", "dx=0.006", 0.006, 8_000)],
+        "d": [("d", "dx=0.006", 0.006, 8_000)],
         "f": [("f", "dx=0.006", 0.006, 8_000)],
     },
 }
@@ -1146,6 +1181,18 @@ def analyse(result: dict, max_threads: int) -> None:
             )
         e = rs.get("efficiency")
         target(f"s: efficiency against the yardstick ({t} thr)", "report", e, True, ".2f")
+    rd = rec("d", t)
+    if rs and rd and rs.get("breakdown") and rd.get("breakdown"):
+        solid = rs["breakdown"]["solid"]["us_per_particle_step"]
+        damage = rd["breakdown"]["damage"]["us_per_particle_step"]
+        if solid and damage:
+            target(
+                f"d: damage pass / solid pass per particle ({t} thr)",
+                "report",
+                damage / solid,
+                True,
+                ".2f",
+            )
     rb = rec("b", t)
     if rb:
         v = rb.get("particle_steps_per_second")
@@ -1271,7 +1318,7 @@ def main(argv: list[str] | None = None) -> int:
         help="thread counts, comma-separated (default 1,2); a single N means 1,N",
     )
     ap.add_argument(
-        "--cases", default="a,h,b,c,s,f", help="cases to run, comma-separated (a,h,b,c,s,f)"
+        "--cases", default="a,h,b,c,s,d,f", help="cases to run, comma-separated (a,h,b,c,s,d,f)"
     )
     ap.add_argument("--json", type=Path, help="write the records and derived numbers here")
     ap.add_argument("--stability", action="store_true", help="also run case a to t = 2 s")

@@ -13,6 +13,8 @@ Files (all deterministic; rerun after changing a dimension below and commit the 
   hpdc_coaster.stl      binary STL, the closed surface of the coaster cavity (a disc with
                         a gate and a chamber below it) for cases/hpdc_coaster_*_3d.yaml
   lava_slope.csv        heightmap grid for cases/lava_runout_3d.yaml
+  koyna_ground_motion.csv  synthetic ground acceleration (t, ax, ay) for
+                        cases/koyna_dam_2d.yaml
 
 The cavity is a union of axis-aligned boxes. Its surface is made exactly and with few
 triangles: the box faces' coordinates cut space into a rectilinear grid of cells, a cell
@@ -220,6 +222,51 @@ def write_lava_slope(path: Path) -> None:
     path.write_text(header + rows + "\n")
 
 
+# --- the ground motion of cases/koyna_dam_2d.yaml --------------------------------------
+#: peak ground accelerations [g]: horizontal (across the dam) and vertical, the peaks
+#: usually quoted for the transverse and vertical components of the 1967 Koyna record
+KOYNA_PGA = (0.49, 0.34)
+#: the record's sampling [s], its end [s], and the strong motion: rise from QUAKE[0]
+#: over QUAKE[1], hold to QUAKE[2], decay with time constant QUAKE[3] [s]
+KOYNA_DT, KOYNA_END = 0.005, 6.0
+QUAKE = (1.5, 0.5, 3.0, 0.8)
+
+
+def koyna_ground_motion() -> tuple[np.ndarray, np.ndarray]:
+    """(t, a) of a synthetic ground acceleration, a (n, 2) [m/s^2]: per component, 40
+    sinusoids of 1-10 Hz with phases from a fixed seed, under a rise-hold-decay
+    envelope that is zero before QUAKE[0] (the dam settles under its weight first), each
+    scaled to its peak of KOYNA_PGA and corrected by a multiple of the envelope so that
+    the ground ends at rest (zero velocity at the last row). Not the 1967 record: its
+    peaks and band only."""
+    t = np.arange(0.0, KOYNA_END + 0.5 * KOYNA_DT, KOYNA_DT)
+    start, rise, hold, decay = QUAKE
+    env = np.clip((t - start) / rise, 0.0, 1.0)
+    env = np.where(t > hold, np.exp(-(t - hold) / decay), env)
+    rng = np.random.default_rng(1967)
+    out = np.empty((len(t), 2))
+    for c, pga in enumerate(KOYNA_PGA):
+        freq = rng.uniform(1.0, 10.0, 40)
+        phase = rng.uniform(0.0, 2.0 * np.pi, 40)
+        a = env * np.sin(2.0 * np.pi * freq[:, None] * t[None, :] + phase[:, None]).sum(axis=0)
+        a -= env * np.trapezoid(a, t) / np.trapezoid(env, t)
+        out[:, c] = a * pga * 9.81 / np.abs(a).max()
+    return t, out
+
+
+def write_ground_motion(path: Path) -> None:
+    """CSV of t, ax, ay (a ``kind: acceleration`` motion table)."""
+    t, a = koyna_ground_motion()
+    header = (
+        "# synthetic ground acceleration for cases/koyna_dam_2d.yaml, written by\n"
+        "# scripts/make_case_geometry.py (koyna_ground_motion): peaks 0.49 g horizontal,\n"
+        "# 0.34 g vertical, 1-10 Hz, strong motion from 1.5 s; ends at rest\n"
+        "t,ax,ay\n"
+    )
+    rows = "\n".join(f"{ti:.3f},{ax:.6f},{ay:.6f}" for ti, (ax, ay) in zip(t, a, strict=True))
+    path.write_text(header + rows + "\n")
+
+
 # --- writers ---------------------------------------------------------------------------
 
 
@@ -328,6 +375,9 @@ def main() -> None:
     csv = args.out / "lava_slope.csv"
     write_lava_slope(csv)
     print(f"{csv}: {len(LAVA_Y)} x {len(LAVA_X)} heights")
+    csv = args.out / "koyna_ground_motion.csv"
+    write_ground_motion(csv)
+    print(f"{csv}: {int(round(KOYNA_END / KOYNA_DT)) + 1} rows")
 
 
 if __name__ == "__main__":

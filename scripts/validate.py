@@ -7,7 +7,8 @@ Benchmarks (tests/validation/<folder>, runners in tests/validation/validation_be
 hydrostatic_2d, hydrostatic_3d, poiseuille, couette, taylor_green, dam_break,
 dam_break_fine, spheric2, conservation; heat and rheology (heat_bench.py,
 rheology_bench.py); solids (solid_bench.py): cantilever, cantilever_operator, rings,
-taylor_bar.
+taylor_bar, elastic_gate; brittle damage (damage_bench.py): rod_fragments, compression;
+wave makers and damping zones (wave_bench.py): wave_piston, wave_flap.
 ``--quick`` runs the coarse resolutions of the default test suite (and SPHERIC 2 at
 0.05 m to t = 1.5 s). Writes DIR/report.md (one row per check: benchmark, resolution,
 measured error, tolerance, pass/fail) and one PNG per benchmark (simulation against
@@ -33,10 +34,12 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests" / "validation"))
 
 import analytic  # noqa: E402
+import damage_bench as damage  # noqa: E402
 import heat_bench as heat  # noqa: E402
 import rheology_bench as rheo  # noqa: E402
 import solid_bench as solid  # noqa: E402
 import validation_bench as bench  # noqa: E402
+import wave_bench as waves  # noqa: E402
 
 # name: (full-resolution call, quick call)
 BENCHMARKS = {
@@ -128,6 +131,29 @@ BENCHMARKS = {
     "taylor_bar": (
         lambda: [solid.run_taylor_bar(0.0008), solid.run_taylor_bar(0.0004)],
         lambda: solid.run_taylor_bar(0.0008),
+    ),
+    # 4 and 8 particles across the plate (the fine run takes hours on 2 cores)
+    "elastic_gate": (
+        lambda: [solid.run_gate(0.00125), solid.run_gate(0.000625)],
+        lambda: solid.run_gate(0.00125),
+    ),
+    # brittle damage (issue 14): the rod 5 particles thick, the compression block
+    "rod_fragments": (
+        lambda: [damage.run_rod(0.00025), damage.run_rod(0.000125)],
+        lambda: damage.run_rod(0.00025),
+    ),
+    "compression": (
+        lambda: [damage.run_compression(0.002), damage.run_compression(0.001)],
+        lambda: damage.run_compression(0.002),
+    ),
+    # wave makers and damping zones (issue 15): 10 and 20 particles in the depth
+    "wave_piston": (
+        lambda: [waves.run_piston(0.05), waves.run_piston(0.025)],
+        lambda: waves.run_piston(0.05),
+    ),
+    "wave_flap": (
+        lambda: [waves.run_flap(0.04), waves.run_flap(0.02)],
+        lambda: waves.run_flap(0.04),
     ),
 }
 
@@ -320,6 +346,39 @@ def _plot_taylor_bar(res, axes):
     ax.legend(fontsize=7)
 
 
+def _plot_gate(res, ax):
+    s = res.series
+    t = s["time [s]"]
+    ax.plot(t, 1e3 * s["tip deflection [m]"], label="SPH tip deflection")
+    ax.axhline(
+        1e3 * res.info["reference at 0.1 m [m]"],
+        color="k",
+        ls="--",
+        label="cantilever, triangular load (0.1 m)",
+    )
+    ax.axvline(solid.GATE_WINDOW, color="0.5", lw=0.5)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("tip deflection [mm]")
+    twin = ax.twinx()
+    twin.plot(t, s["water level [m]"], "k:", label="water level")
+    twin.set_ylabel("water level [m]")
+    ax.legend(fontsize=7, loc="lower right")
+    twin.legend(fontsize=7, loc="upper right")
+
+
+def _plot_waves(res, ax):
+    s = res.series
+    t = s["t"]
+    for name in waves.GAUGES:
+        ax.plot(t, s[name] - s["depth"], label=f"{name} (SPH)")
+    for level in (0.5 * s["height"], -0.5 * s["height"]):
+        ax.axhline(level, color="k", ls="--", lw=0.8)
+    ax.plot([], [], "k--", lw=0.8, label="target +- H/2 (linear theory)")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("surface elevation [m]")
+    ax.legend(fontsize=7)
+
+
 def plot(res, path: Path) -> bool:
     b = res.benchmark
     if b.startswith("hydrostatic"):
@@ -347,6 +406,12 @@ def plot(res, path: Path) -> bool:
     elif b == "taylor_bar":
         fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
         _plot_taylor_bar(res, axes)
+    elif b == "elastic gate":
+        fig, ax = plt.subplots(figsize=(6, 4))
+        _plot_gate(res, ax)
+    elif b.startswith("wave_flume"):
+        fig, ax = plt.subplots(figsize=(7, 4))
+        _plot_waves(res, ax)
     elif res.series and any(k in res.series for k in ("T", "front", "u")):
         fig, ax = plt.subplots(figsize=(6, 4))
         _plot_profile(res, ax)

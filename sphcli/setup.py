@@ -17,6 +17,7 @@ which a start at P = P_b would have to build acoustically).
 """
 
 import math
+from functools import partial
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -43,13 +44,20 @@ from sphcli.io.probes import ProbeContext
 from sphcli.io.tables import interpolate_rows, parse_time_table
 from sphcli.physics import kernels
 from sphcli.physics.boundary import BOUNDARY_METHODS
+from sphcli.physics.damping import DampingModule, Zone, zone_extent, zone_particles
 from sphcli.physics.fluid import viscous_xi
 from sphcli.physics.module import FieldSpec
 from sphcli.rheology_setup import add_rheology_module, newtonian_viscosity
 from sphcli.solid_setup import add_solid_fields, add_solid_module, held_groups
 from sphcli.solver.config import MaterialTable, SolverConfig, WallMotion
 from sphcli.solver.inlets import InletSource
-from sphcli.solver.motion import TimeSignal, parse_motion_table
+from sphcli.solver.motion import (
+    GroundMotion,
+    TimeSignal,
+    WavePaddle,
+    parse_ground_motion,
+    parse_motion_table,
+)
 from sphcli.solver.outlets import OutletSink
 from sphcli.solver.simulation import WALL_FIELDS, Simulation
 from sphcli.solver.state import ParticleSet, SimulationState
@@ -150,6 +158,17 @@ def _motion(case: Case, index: int, m, panel: float, path: str) -> WallMotion:
             start=start,
             stop=stop,
         )
+    if m.type == "table" and m.kind == "acceleration":
+        text = _read_table_text(case, f"{path}.file", m.file, "ground-motion table")
+        try:
+            times, acc = parse_ground_motion(text, case.dimensions)
+        except ValueError as exc:
+            raise _case_error(
+                case, f"{path}.file", f"ground-motion table {m.file}: {exc}"
+            ) from None
+        return WallMotion(
+            index, "ground", signals=[GroundMotion(times, acc)], start=start, stop=stop
+        )
     if m.type == "table":
         text = _read_table_text(case, f"{path}.file", m.file, "motion table")
         try:
@@ -165,7 +184,100 @@ def _motion(case: Case, index: int, m, panel: float, path: str) -> WallMotion:
             start=start,
             stop=stop,
         )
+    if m.type == "wave_paddle":
+        return _wave_paddle(case, index, m, path, start, stop)
     raise _case_error(case, f"{path}.type", f"motion type {m.type!r} is not implemented yet")
+
+
+def _wave_paddle(case: Case, index: int, m, path: str, start: float, stop: float) -> WallMotion:
+    """The resolved wave paddle ``m`` of body ``index`` (solver/motion.py): the wave
+    number and stroke from the case's |g|, the unit wave direction (horizontal) and, for
+    a flap, the unit hinge axis a with a x up = e (a positive angle moves the top along
+    the wave direction)."""
+    g = _pad3(case.gravity)
+    g_abs = float(np.linalg.norm(g))
+    if g_abs == 0.0:
+        raise _case_error(
+            case, f"{path}.type", "a wave_paddle needs gravity (the case's gravity is zero)"
+        )
+    up = -g / g_abs
+    e = _pad3(m.direction)
+    e /= np.linalg.norm(e)
+    if abs(float(e @ up)) > 1e-9:
+        raise _case_error(
+            case,
+            f"{path}.direction",
+            "the wave direction must be horizontal (normal to gravity); it is"
+            f" {math.degrees(math.asin(min(1.0, abs(float(e @ up))))):.3g} degrees off it",
+        )
+    paddle = WavePaddle(m.kind, m.height, m.period, m.depth, m.ramp, g_abs)
+    if m.kind == "piston":
+        return WallMotion(index, "wave_paddle", signals=[paddle], vector=e, start=start, stop=stop)
+    axis = np.cross(up, e)
+    if m.axis is not None:
+        given = _pad3(m.axis) / np.linalg.norm(m.axis)
+        if abs(float(given @ axis)) < 1.0 - 1e-9:
+            raise _case_error(
+                case,
+                f"{path}.axis",
+                "the hinge axis of a flap must be horizontal and normal to the wave"
+                f" direction, i.e. along +-{np.round(axis, 6).tolist()}",
+            )
+    return WallMotion(
+        index,
+        "wave_paddle",
+        signals=[paddle],
+        vector=e,
+        center=_pad3(m.hinge),
+        axis=axis,
+        start=start,
+        stop=stop,
+    )
+
+
+def damping_zones(case: Case) -> list[Zone]:
+    """The resolved damping zones of the case (physics/damping.py): each zone's extent
+    along its direction is that of its region's bounding box."""
+    zones = []
+    for i, z in enumerate(case.damping_zones):
+        path = f"damping_zones[{i}]"
+        try:
+            shape = build_shape(z.region, case.dimensions, case.base_dir)
+        except GeometryError as exc:
+            raise _case_error(case, f"{path}.region", str(exc)) from exc
+        lo, hi = (np.asarray(b, dtype=float) for b in shape.bounds())
+        e = np.asarray(z.direction, dtype=float)
+        e /= np.linalg.norm(e)
+        start, length = zone_extent(lo, hi, e)
+        if not (math.isfinite(length) and length > 0.0):
+            raise _case_error(
+                case,
+                f"{path}.region",
+                f"damping zone {z.name!r} has no finite extent along its direction",
+            )
+        zones.append(Zone(z.name, shape, lo, hi, e, start, length, z.strength))
+    return zones
+
+
+def add_damping_module(case: Case, config: SolverConfig) -> None:
+    """Damping zones on: their module in ``config`` (no-op without zones)."""
+    if case.damping_zones:
+        config.extra_modules.append(partial(DampingModule, damping_zones(case)))
+
+
+def _check_damping_zones(case: Case, fluid: ParticleSet) -> None:
+    """Every damping zone holds fluid at t = 0 (a zone outside the water, or outside the
+    domain, would do nothing), unless inlets may bring fluid later."""
+    if case.inlets:
+        return
+    for i, zone in enumerate(damping_zones(case)):
+        if not len(zone_particles(zone, fluid["x"])):
+            raise _case_error(
+                case,
+                f"damping_zones[{i}].region",
+                f"damping zone {zone.name!r} holds no fluid particle at t = 0 (it lies"
+                " outside the water or the domain)",
+            )
 
 
 def _check_periodic(case: Case, support: float) -> None:
@@ -349,6 +461,7 @@ def build_config(case: Case) -> SolverConfig:
         for g in held_groups(case)
     ]
     add_solid_module(case, config, held)
+    add_damping_module(case, config)
     return config
 
 
@@ -648,6 +761,7 @@ def build_state(case: Case, config: SolverConfig) -> SimulationState:
     wall = build_walls(case, config, shapes)
     fills = fill_bodies(case, wall, shapes)
     fluid = build_fluid(case, config, fills)
+    _check_damping_zones(case, fluid)
     sets = {"fluid": fluid, "wall": wall}
     if has_solids(case):
         sets["solid"] = build_solid(case, config, fills)
@@ -681,6 +795,11 @@ def probe_context(case: Case, config: SolverConfig) -> ProbeContext:
             i
             for i, name in enumerate(config.materials.names)
             if case.materials[name].type == "solid"
+        ),
+        damaged_material_ids=frozenset(
+            i
+            for i, name in enumerate(config.materials.names)
+            if getattr(case.materials[name], "damage", None) is not None
         ),
     )
 

@@ -12,7 +12,13 @@ Solids are on when a body has ``role: solid``. Then
   (``x0``; ``HeldMotion``), or stays clamped (None). A particle's ``held`` is g + 1 of
   the last group that contains it, 0 when free;
 - each solid particle starts unstressed (``deviatoric_stress`` = 0, P = 0 at rho = rho0)
-  with ``x0`` its position; setup.py fills it on the lattice like a fluid body.
+  with ``x0`` its position; setup.py fills it on the lattice like a fluid body;
+- with damage (a solid material with ``damage``), the damage module follows the solid
+  module (physics/damage.py; its constants in ``damage_materials``), and each particle
+  starts with D of its body's ``initial.damage`` (a number or an expression in x, y, z,
+  0 where not given) and the integrated root D^(1/e); an expression that leaves [0, 1]
+  at some particle is a case error that reports the range found. The flaws are drawn
+  by the module when it meets a state without them.
 
 The step of an elastic solid follows its longitudinal speed c_l = sqrt((K + 4 G/3) /
 rho0), not c0: dt <= cfl h / c_l. The loop takes dt = min(cfl * limit, dt_max), so a
@@ -22,13 +28,22 @@ because a solid was added).
 """
 
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 
+from sphcli.case.expressions import evaluate_value
 from sphcli.case.loader import CaseError
 from sphcli.case.models import Case
-from sphcli.case.solids import has_solids
+from sphcli.case.solids import has_damage, has_solids
 from sphcli.geometry.shapes import GeometryError, build_shape
+from sphcli.physics.damage import (
+    DAMAGE_FIELDS,
+    GROWTH_LAWS,
+    DamageMaterials,
+    DamageModule,
+    damage_exponent,
+)
 from sphcli.physics.module import FieldSpec
 from sphcli.physics.solid import SolidConfig, SolidMaterials, SolidModule, longitudinal_dt
 from sphcli.solver.config import SolverConfig, WallMotion
@@ -39,6 +54,7 @@ from sphcli.solver.state import ParticleSet
 SOLID_SETUP_FIELDS = (
     FieldSpec("x0", vector=True, unit="m"),
     FieldSpec("held", dtype=np.int64),
+    FieldSpec("piece", dtype=np.int64),
     FieldSpec("deviatoric_stress", tensor=True, unit="Pa"),
 )
 
@@ -64,6 +80,39 @@ def solid_materials(case: Case, names: list[str]) -> SolidMaterials:
         rows.append((mat.density, mat.resolved_sound_speed(), k, g, yield_stress, hardening))
     columns = np.array(rows, dtype=float).reshape(len(names), 6).T
     return SolidMaterials(*(np.ascontiguousarray(c) for c in columns))
+
+
+def damage_materials(case: Case, names: list[str]) -> DamageMaterials:
+    """The ``DamageMaterials`` of the case's materials in table order ``names``: the
+    growth law, k, m, c_g = crack_speed c_l, K + 4 G / 3 and the seed; zero rows (growth
+    0) for materials without damage."""
+    rows = []
+    for name in names:
+        mat = case.materials[name]
+        dmg = getattr(mat, "damage", None)
+        if dmg is None:
+            rows.append((0, 0.0, 0.0, 0.0, 0.0, 0))
+            continue
+        k, g = mat.moduli()
+        rows.append(
+            (
+                GROWTH_LAWS.index(dmg.growth),
+                dmg.weibull_k,
+                dmg.weibull_m,
+                dmg.crack_speed * mat.longitudinal_speed(),
+                k + 4.0 * g / 3.0,
+                dmg.seed,
+            )
+        )
+    growth, weibull_k, weibull_m, crack_speed, modulus, seed = zip(*rows, strict=True)
+    return DamageMaterials(
+        growth=np.array(growth, dtype=np.int64),
+        weibull_k=np.array(weibull_k, dtype=float),
+        weibull_m=np.array(weibull_m, dtype=float),
+        crack_speed=np.array(crack_speed, dtype=float),
+        modulus=np.array(modulus, dtype=float),
+        seed=np.array(seed, dtype=np.int64),
+    )
 
 
 @dataclass(frozen=True)
@@ -123,16 +172,39 @@ def add_solid_module(case: Case, config: SolverConfig, held_motions: list) -> No
         held=[None if m is None else HeldMotion(m, case.dimensions) for m in held_motions],
     )
     config.extra_modules.append(SolidModule)
+    if has_damage(case):
+        table = damage_materials(case, config.materials.names)
+        config.extra_modules.append(partial(DamageModule, table))
+
+
+def solid_pieces(case: Case) -> np.ndarray:
+    """The piece of every body, by body index: bodies joined by ``bonded_to`` (directly
+    or through others) share the smallest body index among them; any other body is a
+    piece of its own. Particles of one piece interact in full (physics/solid.py)."""
+    piece = np.arange(len(case.bodies))
+    index = {body.name: i for i, body in enumerate(case.bodies)}
+
+    def root(i: int) -> int:
+        while piece[i] != i:
+            i = piece[i]
+        return i
+
+    for i, body in enumerate(case.bodies):
+        if body.role == "solid" and body.bonded_to in index:
+            a, b = root(i), root(index[body.bonded_to])
+            piece[max(a, b)] = min(a, b)
+    return np.array([root(i) for i in range(len(piece))], dtype=np.int64)
 
 
 def add_solid_fields(case: Case, solid: ParticleSet) -> None:
-    """``x0``, ``held`` and ``deviatoric_stress`` of the solid set at t = 0.
+    """``x0``, ``held``, ``piece`` and ``deviatoric_stress`` of the solid set at t = 0.
 
     A held region that contains no particle of its body is a case error (a clamp that
     misses its plate would leave it floating)."""
     for spec in SOLID_SETUP_FIELDS:
         solid.add_field(spec)
     solid["x0"][:] = solid["x"]
+    solid["piece"][:] = solid_pieces(case)[solid["body"]]
     for g, group in enumerate(held_groups(case)):
         sel = solid["body"] == group.body
         if group.region is not None:
@@ -151,6 +223,35 @@ def add_solid_fields(case: Case, solid: ParticleSet) -> None:
                     f" {case.particles.spacing:g} m); move or enlarge it",
                 )
         solid["held"][sel] = g + 1
+    if has_damage(case):
+        _initial_damage(case, solid)
+
+
+def _initial_damage(case: Case, solid: ParticleSet) -> None:
+    """``damage`` and ``damage_root`` of the solid set at t = 0 from the bodies'
+    ``initial.damage`` (module docstring)."""
+    for spec in DAMAGE_FIELDS:
+        solid.add_field(spec)
+    for i, body in enumerate(case.bodies):
+        value = body.initial.damage
+        sel = np.flatnonzero(solid["body"] == i)
+        if value is None or not len(sel):
+            continue
+        pts = solid["x"][sel]
+        coords = {name: pts[:, d] for d, name in enumerate("xyz"[: case.dimensions])}
+        damage = evaluate_value(value, t=0.0, **coords) * np.ones(len(sel))
+        if not np.all((damage >= 0.0) & (damage <= 1.0)):
+            found = damage[~np.isnan(damage)]
+            span = f"ranges from {found.min():g} to {found.max():g}" if len(found) else "is NaN"
+            raise _error(
+                case,
+                f"bodies[{i}].initial.damage",
+                f"initial damage must lie in [0, 1] at every particle; {value!r}"
+                f" {span} on the particles of body {body.name!r}",
+            )
+        growth = GROWTH_LAWS.index(case.materials[body.material].damage.growth)
+        solid["damage"][sel] = damage
+        solid["damage_root"][sel] = damage ** (1.0 / damage_exponent(growth, case.dimensions))
 
 
 def stable_solid_dt(case: Case, config: SolverConfig) -> tuple[float, str, float] | None:

@@ -316,6 +316,7 @@ class FluidMaterial(CaseModel):
             key: f"{key} {_SOLID_KEY}"
             for key in ("youngs_modulus", "poisson_ratio", "bulk_modulus", "shear_modulus")
         },
+        "damage": f"damage (brittle fracture) {_SOLID_KEY}",
     }
 
     type: Literal["fluid"] = Field(default="fluid", description="material model: fluid")

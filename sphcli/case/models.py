@@ -310,7 +310,8 @@ class OscillationMotion(_MotionBase):
 
 
 class TableMotion(_MotionBase):
-    """Position (and orientation) interpolated linearly from a CSV table.
+    """Position (and orientation) interpolated linearly from a CSV table, or a ground
+    motion: an acceleration table integrated twice (``kind: acceleration``).
 
     Rows: 2D ``t, x, y`` or ``t, x, y, angle_z``; 3D ``t, x, y, z`` or
     ``t, x, y, z, angle_x, angle_y, angle_z``. Times count from ``start`` and increase
@@ -318,17 +319,74 @@ class TableMotion(_MotionBase):
     about the fixed axes x, then y, then z (as a mesh's ``rotate``). The body moves by
     the change of pose since the table's time 0; the velocity is the table's
     derivative. A header line and ``#`` comments are skipped.
+
+    With ``kind: acceleration`` the rows are ``t, ax, ay`` (3D ``t, ax, ay, az``)
+    [m/s^2], from t = 0: the acceleration is linear between rows and the body starts
+    from rest, so its displacement is the exact double integral (an earthquake's
+    ground motion); after the last row it moves on at its last velocity.
     """
 
     type: Literal["table"] = Field(default="table", description="motion: table")
     file: str = Field(
         description="CSV, relative to the case folder: time [s], position [m] and optionally"
-        " orientation [degrees about x, y, z; in 2D about z only]; times from `start`"
+        " orientation [degrees about x, y, z; in 2D about z only]; times from `start`;"
+        " with kind: acceleration, time [s] and acceleration [m/s^2], from t = 0"
+    )
+    kind: Literal["position", "acceleration"] = Field(
+        default="position",
+        description="what the table gives: position (and orientation), or acceleration"
+        " (a ground motion, integrated twice from rest)",
     )
 
 
+class WavePaddleMotion(_MotionBase):
+    """A wave maker: a piston or a flap moved to make a regular linear wave of a target
+    height and period (solver/motion.py: the stroke from Biesel's transfer function,
+    the wave number from the linear dispersion relation with the case's |g|, a smooth
+    ramp). Wall bodies only. Regular waves from a piston or a flap only: irregular
+    (JONSWAP), focused and solitary paddles are not implemented yet."""
+
+    type: Literal["wave_paddle"] = Field(default="wave_paddle", description="motion: wave_paddle")
+    kind: Literal["piston", "flap"] = Field(
+        description="piston (translates along `direction`) or flap (turns about its hinge"
+        " at the bed); regular waves only"
+    )
+    height: PositiveFloat = Field(description="target wave height H, crest to trough [m]")
+    period: PositiveFloat = Field(description="wave period T [s]")
+    depth: PositiveFloat = Field(description="still-water depth h at the paddle [m]")
+    ramp: NonNegativeFloat | None = Field(
+        default=None,
+        description="time over which the stroke rises smoothly from 0, (1 - cos(pi t /"
+        " ramp)) / 2 [s]; default two periods",
+    )
+    hinge: Vector | None = Field(
+        default=None,
+        description="flap only: a point on the hinge line, at the bed (the still-water"
+        " surface is `depth` above it) [m]",
+    )
+    axis: Vector | None = Field(
+        default=None,
+        description="3D flap only: direction of the hinge line [-]; must be horizontal and"
+        " normal to `direction`; default the horizontal normal to `direction`",
+    )
+    direction: Vector | None = Field(
+        default=None,
+        description="direction the waves travel, horizontal (normalised) [-]; default +x",
+    )
+
+    @model_validator(mode="after")
+    def _kind_keys(self) -> WavePaddleMotion:
+        if self.kind == "flap" and self.hinge is None:
+            raise ValueError("a flap needs hinge: a point on its hinge line at the bed")
+        if self.kind == "piston" and (self.hinge is not None or self.axis is not None):
+            raise ValueError("hinge and axis are for a flap only (kind: flap)")
+        if self.ramp is None:
+            self.ramp = 2.0 * self.period
+        return self
+
+
 Motion = Annotated[
-    Union[LinearMotion, RotationMotion, OscillationMotion, TableMotion],  # noqa: UP007
+    Union[LinearMotion, RotationMotion, OscillationMotion, TableMotion, WavePaddleMotion],  # noqa: UP007
     Field(discriminator="type"),
 ]
 
@@ -365,6 +423,18 @@ class Initial(CaseModel):
         " a number or an expression in x, y, z (bands of a billet); fluid and solid bodies;"
         " particles of bodies without it carry 0",
     )
+    damage: SpaceTimeValue | None = Field(
+        default=None,
+        description="initial damage D in [0, 1] [-], a number or an expression in x, y, z"
+        " (pre-damaged strata and joints); solid bodies whose material has damage; default 0",
+    )
+
+    @field_validator("damage")
+    @classmethod
+    def _damage_range(cls, value: float | str | None) -> float | str | None:
+        if isinstance(value, float) and not 0.0 <= value <= 1.0:
+            raise ValueError(f"must lie in [0, 1] (given: {value:g}): D = 1 is fully damaged")
+        return value
 
     @field_validator("temperature")
     @classmethod
@@ -443,6 +513,13 @@ class Body(CaseModel):
         description="solid bodies: Coulomb friction coefficient of contact with walls and"
         " other solids [-]; default 0 (free slip)",
     )
+    bonded_to: Name | None = Field(
+        default=None,
+        description="solid bodies: another solid body this one is joined to (a dam on its"
+        " foundation, a layered plate): the two are one piece, carrying tension and shear"
+        " across the interface, each with its own material; default none (solid bodies"
+        " touch and bounce without welding)",
+    )
     thermal: WallThermal | None = Field(
         default=None,
         description="thermal condition of a wall (heat on): held {temperature},"
@@ -458,7 +535,7 @@ class Body(CaseModel):
             raise ValueError(f"thermal is only allowed on wall bodies (this one is a {role} body)")
         return value
 
-    @field_validator("held", "friction")
+    @field_validator("held", "friction", "bonded_to")
     @classmethod
     def _solid_only(cls, value: Any, info: ValidationInfo) -> Any:
         role = info.data.get("role")
@@ -627,7 +704,8 @@ class Output(CaseModel):
         " and solid_fraction [-] need heat (a material with thermal), viscosity [Pa s] and"
         " shear_rate [1/s] a viscosity law; stress [Pa] (the Cauchy stress tensor, 9"
         " components in VTU), von_mises [Pa] and plastic_strain [-] need solid bodies,"
-        " colour an initial.colour",
+        " damage [-] and active_flaws a solid material with damage, colour an"
+        " initial.colour",
     )
     format: Literal["vtu"] = Field(default="vtu", description="frame format (VTU + PVD)")
 
@@ -713,7 +791,7 @@ class PointProbe(_ProbeBase):
         min_length=1,
         description="fields sampled; temperature, enthalpy and solid_fraction need heat"
         " (a material with thermal); stress (columns stress_xx, stress_xy, ...), von_mises"
-        " and plastic_strain a solid material",
+        " and plastic_strain a solid material, damage and active_flaws one with damage",
     )
     material: Name | None = Field(
         default=None,
@@ -748,7 +826,8 @@ class BodyProbe(_ProbeBase):
 
 class TotalsProbe(_ProbeBase):
     """Mass, kinetic energy and particle count (of one material or all), and the mass
-    that has entered through inlets and left through outlets so far."""
+    that has entered through inlets and left through outlets so far (with damage also
+    the damaged volume fraction, io/probes.py)."""
 
     type: Literal["totals"] = Field(default="totals", description="probe: totals")
     material: Name | None = Field(default=None, description="material; default all")
@@ -758,6 +837,27 @@ Probe = Annotated[
     Union[PointProbe, GaugeProbe, ExtentProbe, BodyProbe, TotalsProbe],  # noqa: UP007
     Field(discriminator="type"),
 ]
+
+# ---------------------------------------------------------------------------- waves
+
+
+class DampingZone(CaseModel):
+    """A numerical beach: the fluid velocity inside ``region`` is relaxed toward zero
+    after every step, v <- v max(0, 1 - dt beta s^2), s rising from 0 where the zone
+    begins to 1 at its far end along ``direction`` (physics/damping.py)."""
+
+    name: Name = Field(description="unique damping-zone name")
+    region: Shape = Field(description="the zone: fluid particles inside it are damped")
+    direction: Vector = Field(
+        description="direction into the zone, along which the waves travel [-]; the"
+        " damping rises from the region's near side to its far side along it"
+    )
+    strength: PositiveFloat = Field(
+        default=10.0,
+        description="beta, the relaxation rate at the zone's far end [1/s]; default 10"
+        " (DualSPHysics' redumax)",
+    )
+
 
 # ---------------------------------------------------------------------------- case
 
@@ -817,6 +917,20 @@ def _motion_checks(motion: Any, loc: Loc, dim: int, errors: list) -> None:
                 errors.append((loc + ("axis",), "axis must not be the zero vector"))
     elif isinstance(motion, OscillationMotion):
         _vector(errors, loc + ("direction",), motion.direction, dim)
+    elif isinstance(motion, WavePaddleMotion):
+        if motion.direction is None:
+            motion.direction = [1.0] + [0.0] * (dim - 1)
+        _vector(errors, loc + ("direction",), motion.direction, dim)
+        if not any(motion.direction):
+            errors.append((loc + ("direction",), "direction must not be the zero vector"))
+        _vector(errors, loc + ("hinge",), motion.hinge, dim)
+        if motion.axis is not None:
+            if dim == 2:
+                errors.append((loc + ("axis",), "axis is for 3D only; a 2D flap turns about z"))
+            else:
+                _vector(errors, loc + ("axis",), motion.axis, dim)
+                if not any(motion.axis):
+                    errors.append((loc + ("axis",), "axis must not be the zero vector"))
 
 
 class Case(CaseModel):
@@ -845,6 +959,10 @@ class Case(CaseModel):
     probes: list[Probe] = Field(default_factory=list, description="time-series probes")
     checkpoint: Checkpoint = Field(default_factory=Checkpoint, description="restart files")
     numerics: Numerics = Field(default_factory=Numerics, description="scheme settings")
+    damping_zones: list[DampingZone] = Field(
+        default_factory=list,
+        description="numerical beaches: regions where the fluid velocity is relaxed to zero",
+    )
 
     _source: Path | None = PrivateAttr(default=None)
     _base_dir: Path = PrivateAttr(default_factory=Path.cwd)
@@ -955,10 +1073,24 @@ class Case(CaseModel):
             _vector(errors, loc + ("initial", "velocity"), body.initial.velocity, dim)
             if body.motion is not None:
                 _motion_checks(body.motion, loc + ("motion",), dim, errors)
+                if isinstance(body.motion, WavePaddleMotion) and body.role != "wall":
+                    errors.append(
+                        (
+                            loc + ("motion", "type"),
+                            f"a wave_paddle moves a wall body; {body.name!r} is a {body.role} body",
+                        )
+                    )
             for j, held in enumerate(body.held or []):
                 _shape_checks(held.region, loc + ("held", j, "region"), dim, errors)
                 if held.motion is not None:
                     _motion_checks(held.motion, loc + ("held", j, "motion"), dim, errors)
+                    if isinstance(held.motion, WavePaddleMotion):
+                        errors.append(
+                            (
+                                loc + ("held", j, "motion", "type"),
+                                "a wave_paddle moves a wall body, not held solid particles",
+                            )
+                        )
 
         # inlets and outlets: unique names, fluid materials, flat patches or boxes
         for kind, patches in (("inlet", self.inlets), ("outlet", self.outlets)):
@@ -1010,6 +1142,18 @@ class Case(CaseModel):
                     )
             elif isinstance(probe, TotalsProbe):
                 material_ref(loc + ("material",), probe.material)
+
+        # damping zones: unique names, shapes of the case's dimension, a direction
+        seen = set()
+        for i, zone in enumerate(self.damping_zones):
+            loc = ("damping_zones", i)
+            if zone.name in seen:
+                errors.append((loc + ("name",), f"duplicate damping-zone name {zone.name!r}"))
+            seen.add(zone.name)
+            _shape_checks(zone.region, loc + ("region",), dim, errors)
+            _vector(errors, loc + ("direction",), zone.direction, dim)
+            if not any(zone.direction):
+                errors.append((loc + ("direction",), "direction must not be the zero vector"))
 
         if self.output.directory is None:
             self.output.directory = f"runs/{self.name}"

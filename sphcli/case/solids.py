@@ -9,14 +9,20 @@ solids (CASE_FORMAT.md, "Elastoplastic solids and damage")::
         poisson_ratio: 0.3
         sound_speed: null                 # default sqrt(K / rho0); P_s = c0^2 (rho - rho0)
         plasticity: {yield_stress: 2.5e8, hardening: 1.0e9}
+        damage: {weibull_k: 5.27e18, weibull_m: 5.3}   # brittle fracture (physics/damage.py)
 
 The elastic constants of isotropic linear elasticity, from E and nu:
 K = E / (3 (1 - 2 nu)), G = E / (2 (1 + nu)); the time step follows the longitudinal
 (P-wave) speed c_l = sqrt((K + 4 G / 3) / rho0), which is above c0 = sqrt(K / rho0).
-The body keys of solids (``held``, ``friction``) are in ``models.py`` beside the other
-body keys; ``solid_checks`` runs in ``Case``'s model validator. Heat in solids
-(``thermal``) and damage are not available yet: those keys are refused with a message
-that says so.
+The body keys of solids (``held``, ``friction``, ``bonded_to``) are in ``models.py``
+beside the other body keys; ``solid_checks`` runs in ``Case``'s model validator. Heat in
+solids (``thermal``) is not available yet: that key is refused with a message that says
+so.
+
+Damage (``damage``, Grady-Kipp / Benz-Asphaug brittle fracture with Weibull flaws;
+physics/damage.py) is a key of a solid material; ``initial.damage`` of a body needs it.
+A numeric ``initial.damage`` is checked to lie in [0, 1] here, an expression on the
+particles (solid_setup.py).
 """
 
 from __future__ import annotations
@@ -31,8 +37,10 @@ from sphcli.case.base import CaseModel, Loc, NonNegativeFloat, PositiveFloat
 if TYPE_CHECKING:
     from sphcli.case.models import Case
 
-#: frame and point-probe fields of the solid particles (physics/solid.py)
-SOLID_FIELDS = ("stress", "von_mises", "plastic_strain")
+#: frame and point-probe fields of the damage module (physics/damage.py)
+DAMAGE_FIELDS = ("damage", "active_flaws")
+#: frame and point-probe fields of the solid particles (physics/solid.py, damage.py)
+SOLID_FIELDS = ("stress", "von_mises", "plastic_strain", *DAMAGE_FIELDS)
 #: per-particle fields the initial conditions carry on fluid and solid particles
 MARKER_FIELDS = ("colour",)
 #: body roles whose particles fill their shape (and may carry ``initial.colour``)
@@ -55,6 +63,39 @@ class Plasticity(CaseModel):
     )
 
 
+class Damage(CaseModel):
+    """Brittle tensile damage D in [0, 1] (physics/damage.py): Weibull flaws with
+    n(eps) = k V eps^m flaws per body of volume V activated below the tensile strain
+    eps (Benz & Asphaug 1994), grown by the Grady-Kipp law of the seed or per active
+    flaw, at the crack speed c_g = crack_speed c_l."""
+
+    weibull_k: PositiveFloat = Field(
+        description="Weibull coefficient k of n(eps) = k V eps^m [m^-3] (2D: a body is a"
+        " slice 1 m thick, so k keeps m^-3)"
+    )
+    weibull_m: PositiveFloat = Field(description="Weibull modulus m of n(eps) = k V eps^m [-]")
+    crack_speed: float = Field(
+        default=0.4,
+        gt=0,
+        le=1,
+        allow_inf_nan=False,
+        description="crack growth speed c_g as a fraction of the longitudinal speed"
+        " c_l = sqrt((K + 4 G / 3) / rho0), in (0, 1] [-]",
+    )
+    seed: int = Field(
+        default=1,
+        ge=0,
+        description="seed of the flaw draw (mixed with the body index): the same seed"
+        " gives the same flaws, and a restart keeps them [-]",
+    )
+    growth: Literal["grady_kipp", "benz_asphaug"] = Field(
+        default="grady_kipp",
+        description="growth law: grady_kipp, d D^(1/3)/dt = ((m + 3) / 3) alpha^(1/3)"
+        " eps^(m/3) (the seed's), or benz_asphaug, d D^(1/d)/dt = n_act c_g / h capped at"
+        " (n_act / n_flaws)^(1/d)",
+    )
+
+
 class SolidMaterial(CaseModel):
     """An elastic (or elastoplastic, with ``plasticity``) solid: Hooke's law with Jaumann
     rate for the deviatoric stress S, and P_s = c0^2 (rho - rho0) for the pressure.
@@ -66,7 +107,6 @@ class SolidMaterial(CaseModel):
         " follows from its moduli (and plasticity)",
         "thermal": f"thermal (heat conduction) {_LATER}",
         "phase_change": f"phase_change {_LATER}",
-        "damage": f"damage (Grady-Kipp fracture) {_LATER}",
     }
 
     type: Literal["solid"] = Field(default="solid", description="material model: solid")
@@ -93,6 +133,10 @@ class SolidMaterial(CaseModel):
     )
     plasticity: Plasticity | None = Field(
         default=None, description="von Mises plasticity; default none (elastic)"
+    )
+    damage: Damage | None = Field(
+        default=None,
+        description="brittle tensile damage (Grady-Kipp with Weibull flaws); default none",
     )
 
     @field_validator("poisson_ratio")
@@ -150,6 +194,15 @@ def has_solids(case: Case) -> bool:
     return any(body.role == "solid" for body in case.bodies)
 
 
+def has_damage(case: Case) -> bool:
+    """Whether a solid body's material has ``damage`` (then the damage module is on)."""
+    return any(
+        getattr(case.materials.get(body.material), "damage", None) is not None
+        for body in case.bodies
+        if body.role == "solid"
+    )
+
+
 def has_colour(case: Case) -> bool:
     """Whether any body gives ``initial.colour`` (then particles carry ``colour``)."""
     return any(body.initial.colour is not None for body in case.bodies)
@@ -179,8 +232,37 @@ def _body_checks(case: Case) -> list[tuple[Loc, str]]:
                     f"colour is carried by fluid and solid particles; a {body.role} body has none",
                 )
             )
+        if body.initial.damage is not None:
+            mat = case.materials.get(body.material)
+            if body.role != "solid" or getattr(mat, "damage", None) is None:
+                errors.append(
+                    (
+                        loc + ("initial", "damage"),
+                        f"initial damage needs a solid body whose material has damage;"
+                        f" material {body.material!r} has none (give it damage:"
+                        " {weibull_k, weibull_m})",
+                    )
+                )
         if body.role != "solid":
             continue
+        if body.bonded_to is not None:
+            other = next((b for b in case.bodies if b.name == body.bonded_to), None)
+            if other is None or other.role != "solid" or other is body:
+                what = (
+                    "itself"
+                    if other is body
+                    else "no body"
+                    if other is None
+                    else f"a {other.role} body"
+                )
+                solids = [b.name for b in case.bodies if b.role == "solid" and b is not body]
+                errors.append(
+                    (
+                        loc + ("bonded_to",),
+                        f"bonded_to must name another solid body; {body.bonded_to!r} is"
+                        f" {what} (solid bodies: {', '.join(solids) or 'none'})",
+                    )
+                )
         if body.held and body.motion is not None:
             errors.append(
                 (
@@ -205,11 +287,14 @@ def _field_checks(case: Case) -> list[tuple[Loc, str]]:
     """Solid fields need solid bodies (and a point probe a solid material to sample);
     ``colour`` needs a body that gives it."""
     errors: list[tuple[Loc, str]] = []
-    solids, colour = has_solids(case), has_colour(case)
+    solids, colour, damage = has_solids(case), has_colour(case), has_damage(case)
     for loc, name, probe in _requests(case):
         if name in SOLID_FIELDS:
             if not solids:
                 errors.append((loc, f"field {name!r} needs a solid body (role: solid)"))
+                continue
+            if name in DAMAGE_FIELDS and not damage:
+                errors.append((loc, f"field {name!r} needs a solid body whose material has damage"))
                 continue
             material = getattr(probe, "material", None)
             if probe is not None and getattr(case.materials.get(material), "type", "") != "solid":
@@ -226,7 +311,8 @@ def _field_checks(case: Case) -> list[tuple[Loc, str]]:
 
 
 def solid_checks(case: Case) -> list[tuple[Loc, str]]:
-    """Whole-case checks of solids: colour only on filled bodies, no fluid initial
-    pressure on solids, held regions or whole-body motion, and solid fields only where
-    there are solids."""
+    """Whole-case checks of solids: colour only on filled bodies, initial damage only
+    on bodies of a damaged material, no fluid initial pressure on solids, held regions
+    or whole-body motion, and solid (damage) fields only where there are solids (with
+    damage)."""
     return _body_checks(case) + _field_checks(case)

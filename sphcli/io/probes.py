@@ -29,7 +29,11 @@ Probe types (CASE_FORMAT.md), columns after ``time``:
   mass = mass(0) + inflow - outflow, less what left the domain. With heat, then
   ``thermal_energy`` and ``heat_into_walls``; with solids, then ``elastic_energy`` [J]
   (physics/solid.elastic_energy; NaN on frames without ``deviatoric_stress``) and the
-  momentum sum m v [kg m/s] as ``momentum_x``, ... (conserved by the pair terms).
+  momentum sum m v [kg m/s] as ``momentum_x``, ... (conserved by the pair terms);
+  with damage, then ``damaged_fraction``, the damaged volume fraction
+  sum V D / sum V (V = m / rho) of the selected particles of damaged materials
+  (physics/damage.damaged_fraction; NaN where there are none or the snapshot lacks
+  ``damage``).
 - ``body``: mean position c [m] and velocity [m/s] of the body's particles, the sum of
   their ``force`` array [N] and its torque about c [N m] (NaN where no set has
   ``force``), then the angular velocity w [rad/s] of the rigid motion that fits the
@@ -55,6 +59,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from sphcli.io.frames import FIELD_ARRAYS, kind_names, list_frames, read_frame
+from sphcli.physics.damage import damaged_fraction
 from sphcli.physics.kernels import kernel_values, support_radius
 from sphcli.physics.solid import elastic_energy
 
@@ -88,6 +93,9 @@ class ProbeContext:
     solid: object = None
     #: material ids of the solid materials: a point probe of one samples the solid set
     solid_material_ids: frozenset = frozenset()
+    #: material ids of the solid materials with damage (the totals probe adds
+    #: damaged_fraction when there is one)
+    damaged_material_ids: frozenset = frozenset()
 
 
 #: the particle sets of matter (fluid and solid particles, not walls)
@@ -167,6 +175,7 @@ def probe_columns(probe, ctx: ProbeContext) -> list[str]:
     if t == "totals":
         heat = ["thermal_energy", "heat_into_walls"] if ctx.heat else []
         solid = ["elastic_energy", *_vec_columns("momentum", ctx.dim)] if ctx.solid else []
+        solid += ["damaged_fraction"] if ctx.damaged_material_ids else []
         return ["mass", "kinetic_energy", "particles", "inflow", "outflow", *heat, *solid]
     if t == "body":
         cols = _vec_columns("position", ctx.dim) + _vec_columns("velocity", ctx.dim)
@@ -362,16 +371,29 @@ def _solid_totals(snapshot, parts, ctx) -> list[float]:
     solid = snapshot.get("solid", {})
     energy = 0.0
     if "x" in solid:
-        need = ("deviatoric_stress", "material", "mass", "rho", "p")
+        need = ("deviatoric_stress", "material", "mass", "rho")
         sel = next((m for a, m in parts if a is solid), None)
         energy = math.nan
         if sel is not None and all(k in solid for k in need):
-            energy = elastic_energy({k: solid[k][sel] for k in need}, ctx.solid, ctx.dim)
+            arrays = {k: solid[k][sel] for k in (*need, "damage") if k in solid}
+            energy = elastic_energy(arrays, ctx.solid, ctx.dim)
     momentum = [math.nan] * ctx.dim
     if parts and all(m is not None and "mass" in a and "v" in a for a, m in parts):
         p = sum(a["mass"][m] @ a["v"][m] for a, m in parts)
         momentum = [float(c) for c in p]
-    return [energy, *momentum]
+    return [energy, *momentum, *_damage_totals(solid, parts, ctx)]
+
+
+def _damage_totals(solid, parts, ctx) -> list[float]:
+    """damaged_fraction of the selected solid particles (nothing without damage; NaN
+    where the snapshot lacks an array)."""
+    if not ctx.damaged_material_ids:
+        return []
+    sel = next((m for a, m in parts if a is solid), None)
+    need = ("damage", "material", "mass", "rho")
+    if sel is None or not all(k in solid for k in need):
+        return [math.nan]
+    return [damaged_fraction({k: solid[k][sel] for k in need}, ctx.damaged_material_ids)]
 
 
 def _totals(probe, snapshot, ctx, cache) -> list[float]:

@@ -4,7 +4,7 @@ Solid particles are their own set (``solid``) and carry the deviatoric stress S.
 particle (``solid_state``, before the pair pass and after each step):
 
     P_s = c0^2 (rho - rho0),   c0 = sqrt(K / rho0) by default     (seed; Gray et al.)
-    sigma = -P_s I + S
+    sigma = -P_s I + S        (with damage D: -P_D I + (1 - D) S, physics/damage.py)
 
 The solid-solid pass (``solid_solid_rates``) gathers, for each solid particle a,
 
@@ -65,7 +65,9 @@ sigma_y + H d eps_p). Perfectly plastic when H = 0.
 
 Bodies. Pairs of two different solid bodies carry no shear and no tension: only their
 pressures where compressive and the artificial viscosity, so bodies touch, push and
-bounce but never weld (two colliding rings separate). Continuity takes every pair, so
+bounce but never weld (two colliding rings separate). Bodies joined by ``bonded_to``
+are one piece (the ``piece`` field, solid_setup.solid_pieces): their pairs interact in
+full, as within one body. Continuity takes every pair, so
 the density of touching surfaces rises and their pressure keeps them apart.
 
 Walls (``solid_wall_contact``): a solid particle a meets wall particle k at the
@@ -223,26 +225,36 @@ def _jacobi_eigen3(a, vecs):
 
 
 @njit(parallel=True, cache=True)
-def solid_state(axes, rho, material, dev, rho0, c0, epsilon, correction, out):
+def solid_state(axes, rho, material, dev, rho0, c0, epsilon, correction, out, damage=None):
     """P_s = c0^2 (rho - rho0), sigma = -P_s I + S, the von Mises stress
     sqrt(3/2 S : S) (2D: S_zz = -(S_xx + S_yy) included), the momentum term
     T = sigma B / rho^2 with the correction B of the last pass, and, when ``epsilon`` >
     0, the artificial stress R = -epsilon sum_i max(sigma_i, 0) / rho^2 n_i n_i^T
-    [Pa m^6/kg^2] (module docstring). ``out`` = (P, sigma, sigma_vm, T, R)."""
+    [Pa m^6/kg^2] (module docstring). ``out`` = (P, sigma, sigma_vm, T, R).
+
+    ``damage``: D per particle, or None without the damage module (the branch is then
+    compiled out). With it, P, sigma and sigma_vm are those the damaged material
+    carries (physics/damage.py): P_D = P in compression and (1 - D) P in tension,
+    sigma_D = -P_D I + (1 - D) S; T and R follow from sigma_D."""
     p, stress, von_mises, term, art = out
     dim = len(axes)
     for i in prange(rho.shape[0]):
         m = material[i]
         pi = c0[m] * c0[m] * (rho[i] - rho0[m])
+        intact = 1.0
+        if damage is not None:
+            intact = 1.0 - damage[i]
+            if pi < 0.0:
+                pi *= intact
         p[i] = pi
         ss = 0.0
         for k in range(dim):
             for q in range(dim):
-                s = dev[i, k, q]
+                s = intact * dev[i, k, q]
                 ss += s * s
                 stress[i, k, q] = s - pi if k == q else s
         if dim == 2:
-            szz = dev[i, 0, 0] + dev[i, 1, 1]
+            szz = intact * (dev[i, 0, 0] + dev[i, 1, 1])
             ss += szz * szz
         von_mises[i] = math.sqrt(1.5 * ss)
         inv_rho2 = 1.0 / (rho[i] * rho[i])
@@ -365,8 +377,8 @@ def solid_correction(axes, solid, cells, grid, kern, correction):
     """The kernel-gradient correction B_a = M_a^-1 of every solid particle (module
     docstring); the solid-solid pass renews it, this pass only gives it its first value.
 
-    Tuples: ``solid`` = (x, rho, mass, body); ``cells`` as for ``solid_solid_rates``."""
-    x, rho, mass, body = solid
+    Tuples: ``solid`` = (x, rho, mass, piece); ``cells`` as for ``solid_solid_rates``."""
+    x, rho, mass, piece = solid
     cell_of, cell_start, cell_order = cells
     ncell, period, offsets = grid
     kernel, h, norm, support = kern
@@ -375,7 +387,7 @@ def solid_correction(axes, solid, cells, grid, kern, correction):
     inv_h = 1.0 / h
     for i in prange(x.shape[0]):
         cx, cy, cz = cell_coords(cell_of[i], ncell)
-        bi = body[i]
+        bi = piece[i]
         m00 = 0.0
         m01 = 0.0
         m02 = 0.0
@@ -392,7 +404,7 @@ def solid_correction(axes, solid, cells, grid, kern, correction):
                 lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
                 for slot in range(lo, hi):
                     j = cell_order[slot]
-                    if j == i or body[j] != bi:
+                    if j == i or piece[j] != bi:
                         continue
                     rx = x[i, 0] - x[j, 0] + sx
                     ry = x[i, 1] - x[j, 1] + sy
@@ -428,11 +440,11 @@ def solid_solid_rates(axes, solid, cells, grid, kern, mats, scheme, gravity, out
     """The solid-solid pass of the module docstring: overwrites ``drho``, ``acc``
     (gravity included), ``dstress`` and the corrected velocity gradient ``grad_v``.
 
-    Tuples: ``solid`` = (x, v, rho, p, S, T, B, R, mass, material, body) with
+    Tuples: ``solid`` = (x, v, rho, p, S, T, B, R, mass, material, piece) with
     T = sigma B / rho^2 of ``solid_state`` and B, which this pass renews; ``cells`` = (cell_of,
     cell_start, cell_order) of the solids; ``mats`` = (c0, G) per material;
     ``scheme`` = (alpha, eta^2, spacing, n, epsilon); ``out`` = (drho, acc, dstress)."""
-    x, v, rho, p, dev, term, correction, art, mass, material, body = solid
+    x, v, rho, p, dev, term, correction, art, mass, material, piece = solid
     cell_of, cell_start, cell_order = cells
     ncell, period, offsets = grid
     kernel, h, norm, support = kern
@@ -448,7 +460,7 @@ def solid_solid_rates(axes, solid, cells, grid, kern, mats, scheme, gravity, out
     for i in prange(n):
         cx, cy, cz = cell_coords(cell_of[i], ncell)
         mi = material[i]
-        bi = body[i]
+        bi = piece[i]
         rhoi = rho[i]
         ci = c0[mi]
         pi_pos = max(p[i], 0.0) / (rhoi * rhoi)
@@ -518,7 +530,7 @@ def solid_solid_rates(axes, solid, cells, grid, kern, mats, scheme, gravity, out
                     gx = rx * f
                     gy = ry * f
                     gz = rz * f
-                    if body[j] != bi:
+                    if piece[j] != bi:
                         # contact of two bodies: compressive pressure only
                         coef = pi_pos + max(p[j], 0.0) / (rhoj * rhoj) + visc
                         ax -= mj * coef * gx
@@ -995,6 +1007,7 @@ class SolidModule(PhysicsModule):
                 solid["stress_term"],
                 solid["artificial_stress"],
             ),
+            solid.get("damage"),
         )
 
     def prepare(self, sim, time):
@@ -1005,7 +1018,7 @@ class SolidModule(PhysicsModule):
             cells = sim.cells["solid"]
             solid_correction(
                 sim.axes,
-                (solid["x"], solid["rho"], solid["mass"], solid["body"]),
+                (solid["x"], solid["rho"], solid["mass"], solid["piece"]),
                 (cells.cell_of, cells.cell_start, cells.cell_order),
                 sim.grid_tuple,
                 sim.config.kern,
@@ -1033,7 +1046,7 @@ class SolidModule(PhysicsModule):
                 solid["artificial_stress"],
                 solid["mass"],
                 solid["material"],
-                solid["body"],
+                solid["piece"],
             ),
             cell_tuple,
             sim.grid_tuple,
@@ -1179,7 +1192,15 @@ def elastic_energy(solid, materials: SolidMaterials, dim: int) -> float:
 
     the deviatoric and volumetric strain energies of linear elasticity with
     S = 2 G e_dev and P = -K tr(e); in 2D (plane strain) S : S includes
-    S_zz = -(S_xx + S_yy)."""
+    S_zz = -(S_xx + S_yy). With damage D (physics/damage.py) the material carries
+    (1 - D) of the stress at a given strain in shear and tension, so it stores (1 - D)
+    of the energy there (Lemaitre's strain equivalence):
+
+        E = sum_a V_a [ (1 - D_a) S_a : S_a / (4 G) + f_a P0_a^2 / (2 K) ],
+
+    f = 1 in compression and 1 - D in tension, with P0 = c0^2 (rho - rho0) the undamaged
+    pressure (the set's ``p`` is the damaged one); S stays the undamaged deviator, which
+    a fully damaged particle goes on integrating without storing anything."""
     if not len(solid):
         return 0.0
     s = solid["deviatoric_stress"]
@@ -1190,6 +1211,11 @@ def elastic_energy(solid, materials: SolidMaterials, dim: int) -> float:
     g = materials.shear_modulus[mat]
     k = materials.bulk_modulus[mat]
     volume = solid["mass"] / solid["rho"]
+    p0 = materials.sound_speed[mat] ** 2 * (solid["rho"] - materials.rho0[mat])
     dev = np.where(g > 0.0, ss / (4.0 * np.where(g > 0.0, g, 1.0)), 0.0)
-    vol = np.where(k > 0.0, solid["p"] ** 2 / (2.0 * np.where(k > 0.0, k, 1.0)), 0.0)
+    vol = np.where(k > 0.0, p0**2 / (2.0 * np.where(k > 0.0, k, 1.0)), 0.0)
+    if "damage" in solid:
+        intact = 1.0 - solid["damage"]
+        dev = intact * dev
+        vol = np.where(p0 < 0.0, intact * vol, vol)
     return float(np.sum(volume * (dev + vol)))

@@ -46,8 +46,12 @@ class WallMotion:
     ``kind``: ``linear`` (``signals``: one velocity component each [m/s]),
     ``oscillation`` (``signals[0]``: amplitude [m]; ``vector``: unit direction;
     ``frequency`` [Hz]), ``rotation`` (``signals[0]``: angular velocity [rad/s] about
-    ``axis`` through ``center``) or ``table`` (``times`` [s] from ``start``,
-    ``positions`` [m], ``angles`` [degrees] or None). ``signals`` are
+    ``axis`` through ``center``), ``table`` (``times`` [s] from ``start``,
+    ``positions`` [m], ``angles`` [degrees] or None), ``ground`` (``signals[0]``: a
+    `sphcli.solver.motion.GroundMotion`, an acceleration table integrated twice) or
+    ``wave_paddle`` (``signals[0]``: a `sphcli.solver.motion.WavePaddle`; a piston
+    moves along the unit ``vector``, a flap turns about the unit ``axis`` through
+    ``center``, a point of its hinge line). Other ``signals`` are
     `sphcli.solver.motion.TimeSignal`. Active between ``start`` and ``stop`` (held
     before and after).
     """

@@ -15,8 +15,13 @@ tau = t' - start:
                  v = omega(t') k x (x - c)
     table        x = p(tau) + R(tau) R(0)^T (x0 - p(0))
                  v = p'(tau) + w(tau) x (x - p(tau))
+    ground       x = x0 + u(tau),   v = u'(tau)     (u from an acceleration table)
+    wave_paddle  piston: x = x0 + X(tau) e,   v = X'(tau) e
+                 flap:   x = c + R(theta) (x0 - c),   v = theta' a x (x - c)
+                         tan theta = X(tau) / d
 
-(v = 0 outside [start, stop)). Rotation and table motion turn the wall normals too.
+(v = 0 outside [start, stop)). Rotation, table and flap motion turn the wall normals
+too.
 
 Time-varying values (a velocity component, an amplitude, an angular velocity or rpm)
 are numbers or expressions in t, the simulation time (`TimeSignal`). An expression's
@@ -39,6 +44,45 @@ body moves by the change of pose since tau = 0, so it starts where it was built.
 velocity is the table's derivative: the slope p' of the current segment and the
 angular velocity of the interpolated angles,
 w = angle_z' e_z + angle_y' Rz e_y + angle_x' Rz Ry e_x (rad/s).
+
+Ground motion (a table with ``kind: acceleration``, an earthquake record): rows
+``t, ax, ay`` (3D ``t, ax, ay, az``) [m/s^2] from t = 0, the acceleration linear
+between rows and the body at rest at t = 0, so on row interval i, s = tau - t_i,
+T = t_(i+1) - t_i, its displacement u and velocity u' are the exact double integral
+
+    u'(tau) = v_i + a_i s + (a_(i+1) - a_i) s^2 / (2 T)
+    u(tau)  = u_i + v_i s + a_i s^2 / 2 + (a_(i+1) - a_i) s^3 / (6 T)
+
+with v_(i+1) = v_i + T (a_i + a_(i+1)) / 2, u_(i+1) = u_i + v_i T + T^2 (2 a_i +
+a_(i+1)) / 6 from u_0 = v_0 = 0 (``GroundMotion``). After the last row the
+acceleration is 0: the body moves on at its last velocity (a record that ends at rest
+stops; ``stop`` ends the motion where it is).
+
+Wave paddle (a wave maker, CASE_FORMAT.md "Waves, rigid bodies, moorings"; linear
+wave-maker theory of Biesel & Suquet, La Houille Blanche 6 (1951) 147, as given by
+Dean & Dalrymple, "Water wave mechanics for engineers and scientists" (1991) ch. 6):
+a paddle in still water of depth h [m] moved sinusoidally with stroke S (peak to peak,
+at the still-water surface) makes, far from it, a progressive linear wave of height H
+with H / S the transfer function of the paddle (VALIDATION.md section 9):
+
+    piston   H / S = 4 sinh^2 kh / (sinh 2kh + 2kh)
+    flap     H / S = 4 (sinh kh / kh) (kh sinh kh - cosh kh + 1) / (sinh 2kh + 2kh)
+
+(flap hinged at the bed), with k the root of the linear dispersion relation
+omega^2 = g k tanh kh, omega = 2 pi / T (``wave_number``: Newton's method on
+kh tanh kh = omega^2 h / g). The stroke S = H / (H / S) for the target height H.
+The paddle's displacement at the still-water surface, with a ramp over T_r seconds so
+that it starts from rest without a transient of short waves, is
+
+    X(tau)  = (S / 2) r(tau) sin(omega tau)
+    X'(tau) = (S / 2) [r'(tau) sin(omega tau) + omega r(tau) cos(omega tau)]
+    r(tau)  = (1 - cos(pi tau / T_r)) / 2  for tau < T_r, else 1
+
+(r rises from 0 to 1 with zero slope at both ends). A piston moves every particle by
+X along the wave direction e. A flap turns about its hinge line (through the hinge
+point c, along a = up x e, so that a positive angle moves its top along e) by the
+angle theta whose displacement at the still-water surface, d = h above the hinge, is
+X: theta = atan(X / d), theta' = d X' / (d^2 + X^2).
 """
 
 from __future__ import annotations
@@ -145,6 +189,125 @@ def parse_motion_table(text: str, dim: int) -> tuple[np.ndarray, np.ndarray, np.
     return times, positions, angles
 
 
+GROUND_COLUMNS = {2: {3: "t, ax, ay"}, 3: {4: "t, ax, ay, az"}}
+
+
+def parse_ground_motion(text: str, dim: int) -> tuple[np.ndarray, np.ndarray]:
+    """(times (n,), accelerations (n, dim)) of a ground-motion (acceleration) table,
+    which must start at t = 0, where the body is at rest. Raises ``ValueError`` with
+    what is wrong and what is expected."""
+    data = parse_time_table(text, GROUND_COLUMNS[dim], origin="the motion's start")
+    if data[0, 0] != 0.0:
+        raise ValueError(
+            "a ground-motion (acceleration) table starts at t = 0, where the body is at"
+            f" rest; its first row is at t = {data[0, 0]:g} s (times count from the"
+            " motion's start: shift the record, or give start)"
+        )
+    return np.ascontiguousarray(data[:, 0]), np.ascontiguousarray(data[:, 1 : 1 + dim])
+
+
+class GroundMotion:
+    """Displacement [m] and velocity [m/s] at time tau [s] (from the motion's start) of a
+    body at rest at tau = 0 under the piecewise-linear acceleration of a table: the
+    exact double integral of the module docstring."""
+
+    def __init__(self, times: np.ndarray, acc: np.ndarray):
+        self.times = times
+        self.acc = acc
+        span = np.diff(times)[:, None]
+        a0, a1 = acc[:-1], acc[1:]
+        dv = span * (a0 + a1) / 2.0
+        self.vel = np.concatenate([np.zeros((1, acc.shape[1])), np.cumsum(dv, axis=0)])
+        du = self.vel[:-1] * span + span * span * (2.0 * a0 + a1) / 6.0
+        self.disp = np.concatenate([np.zeros((1, acc.shape[1])), np.cumsum(du, axis=0)])
+
+    def __call__(self, tau: float) -> tuple[np.ndarray, np.ndarray]:
+        times = self.times
+        if tau <= 0.0:
+            return np.zeros(self.acc.shape[1]), np.zeros(self.acc.shape[1])
+        if tau >= times[-1]:
+            s = tau - times[-1]
+            return self.disp[-1] + self.vel[-1] * s, self.vel[-1].copy()
+        i = int(np.searchsorted(times, tau, side="right")) - 1
+        s = tau - times[i]
+        a0 = self.acc[i]
+        jerk = (self.acc[i + 1] - a0) / (times[i + 1] - times[i])
+        vel = self.vel[i] + a0 * s + jerk * s * s / 2.0
+        disp = self.disp[i] + self.vel[i] * s + a0 * s * s / 2.0 + jerk * s**3 / 6.0
+        return disp, vel
+
+
+# ---------------------------------------------------------------------------- waves
+
+
+def wave_number(omega: float, depth: float, g: float) -> float:
+    """k [1/m] of the linear dispersion relation omega^2 = g k tanh(k h) (Dean &
+    Dalrymple 1991, eq. 3.34) for angular frequency ``omega`` [rad/s], depth ``h`` [m]
+    and |g| [m/s^2]: Newton's method on F(x) = x tanh x - y, x = k h, y = omega^2 h / g,
+    from Eckart's approximation x0 = y / sqrt(tanh y), to |dx| <= 1e-15 x."""
+    if not (omega > 0.0 and depth > 0.0 and g > 0.0):
+        raise ValueError(
+            f"wave_number needs omega, depth and g > 0 (got {omega:g}, {depth:g}, {g:g})"
+        )
+    y = omega * omega * depth / g
+    x = y / np.sqrt(np.tanh(y))
+    for _ in range(100):
+        th = np.tanh(x)
+        dx = (x * th - y) / (th + x * (1.0 - th * th))
+        x -= dx
+        if abs(dx) <= 1e-15 * x:
+            return float(x / depth)
+    raise ValueError(f"the dispersion relation did not converge (omega^2 h / g = {y:g})")
+
+
+def biesel_ratio(kind: str, kh: float) -> float:
+    """Wave height over paddle stroke H / S [-] of a ``piston`` or a ``flap`` hinged at
+    the bed at relative depth ``kh`` (Biesel & Suquet 1951; module docstring)."""
+    denominator = np.sinh(2.0 * kh) + 2.0 * kh
+    if kind == "piston":
+        return float(4.0 * np.sinh(kh) ** 2 / denominator)
+    if kind == "flap":
+        sh = np.sinh(kh)
+        return float(4.0 * (sh / kh) * (kh * sh - np.cosh(kh) + 1.0) / denominator)
+    raise ValueError(f"unknown paddle kind {kind!r} (piston or flap)")
+
+
+class WavePaddle:
+    """A piston or flap wave maker for a target wave: ``height`` H [m], ``period`` T [s]
+    in water of ``depth`` h [m] under gravity ``g`` (|g| [m/s^2]), ramped in over
+    ``ramp`` T_r [s] (module docstring). ``k`` [1/m], ``ratio`` H / S and ``stroke`` S
+    [m] are those of linear theory."""
+
+    def __init__(
+        self, kind: str, height: float, period: float, depth: float, ramp: float, g: float
+    ):
+        self.kind = kind
+        self.omega = 2.0 * np.pi / period
+        self.depth = float(depth)
+        self.ramp = float(ramp)
+        self.k = wave_number(self.omega, self.depth, g)
+        self.ratio = biesel_ratio(kind, self.k * self.depth)
+        self.stroke = float(height) / self.ratio
+
+    def surface(self, tau: float) -> tuple[float, float]:
+        """(X, X'): the paddle's displacement [m] at the still-water surface and its rate
+        [m/s] at ``tau`` [s] after the motion's start."""
+        r, dr = 1.0, 0.0
+        if tau < self.ramp:
+            a = np.pi / self.ramp
+            r = 0.5 * (1.0 - np.cos(a * tau))
+            dr = 0.5 * a * np.sin(a * tau)
+        s, c = np.sin(self.omega * tau), np.cos(self.omega * tau)
+        half = 0.5 * self.stroke
+        return float(half * r * s), float(half * (dr * s + self.omega * r * c))
+
+    def angle(self, tau: float) -> tuple[float, float]:
+        """(theta, theta') of a flap [rad, rad/s]: tan theta = X / h."""
+        x, dx = self.surface(tau)
+        d = self.depth
+        return float(np.arctan2(x, d)), float(d * dx / (d * d + x * x))
+
+
 def _angular_velocity(angles_deg: np.ndarray, rates_deg: np.ndarray) -> np.ndarray:
     """w [rad/s] of R = Rz(c) Ry(b) Rx(a) for angles (a, b, c) changing at ``rates``:
     w = c' e_z + b' Rz e_y + a' Rz Ry e_x."""
@@ -225,6 +388,22 @@ def move_particles(x0: np.ndarray, motion: WallMotion, t: float, dim: int):
         rel = (x0 - p0) @ rot.T
         x = p + rel
         v = dp + _spin(w, rel, dim)
+    elif motion.kind == "ground":
+        disp, vel = motion.signals[0](tau)
+        x = x0 + disp
+        v = np.broadcast_to(vel if active else np.zeros(dim), x.shape)
+    elif motion.kind == "wave_paddle" and motion.signals[0].kind == "flap":
+        c = motion.center[:dim]
+        theta, rate = motion.signals[0].angle(tau)
+        rot = _rotation_matrix(motion.axis, theta)[:dim, :dim]
+        rel = (x0 - c) @ rot.T
+        x = c + rel
+        v = _spin((rate if active else 0.0) * motion.axis, rel, dim)
+    elif motion.kind == "wave_paddle":
+        e = motion.vector[:dim]
+        disp, speed = motion.signals[0].surface(tau)
+        x = x0 + disp * e
+        v = np.broadcast_to((speed if active else 0.0) * e, x.shape)
     else:
         raise ValueError(f"unknown motion kind {motion.kind!r}")
     return x, v, rot

@@ -38,10 +38,27 @@ def sets(*overrides: str) -> list[str]:
     return [x for o in overrides for x in ("--set", o)]
 
 
-def newest_checkpoint(run_dir: Path) -> Path:
-    path = CheckpointManager(run_dir / "checkpoints", NAME).latest()
+def newest_checkpoint(run_dir: Path, name: str = NAME) -> Path:
+    path = CheckpointManager(run_dir / "checkpoints", name).latest()
     assert path is not None, f"no checkpoint in {run_dir}"
     return path
+
+
+def straight_and_split(case: Path, name: str, end: float, tmp_path: Path, *options):
+    """Run ``case`` straight to ``end``, and to ``end / 2`` then restarted to ``end``
+    (``options``: more ``sphcli run`` arguments for both); assert that both end in the
+    same state, bit for bit, with the same probe rows. Returns the straight run's
+    folder, the split run's folder and the state written at ``end / 2``."""
+    straight = tmp_path / "straight"
+    sphcli_here("run", case, *options, "--end", end, "-q", "-o", straight)
+    split = tmp_path / "split"
+    sphcli_here("run", case, *options, "--end", end / 2, "-q", "-o", split)
+    half, _ = read_checkpoint(newest_checkpoint(split, name))
+    assert half.time == end / 2
+    sphcli_here("restart", split, "--end", end, "-q")
+    assert_same_state(newest_checkpoint(straight, name), newest_checkpoint(split, name))
+    assert probe_files(straight) == probe_files(split)
+    return straight, split, half
 
 
 def pvd_times(run_dir: Path) -> list[float]:

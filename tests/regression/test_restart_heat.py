@@ -5,31 +5,17 @@ end in the same state, the same probe rows and the same frames."""
 
 from pathlib import Path
 
-from test_restart import assert_same_state, probe_files, sphcli_here
+from test_restart import newest_checkpoint, straight_and_split
 
-from sphcli.io.checkpoints import CheckpointManager, read_checkpoint
+from sphcli.io.checkpoints import read_checkpoint
 
 CASE = Path(__file__).resolve().parents[1] / "data" / "heated_pour_2d.yaml"
 NAME = "heated_pour_2d"
 T = 0.1
 
 
-def _newest(run_dir: Path) -> Path:
-    path = CheckpointManager(run_dir / "checkpoints", NAME).latest()
-    assert path is not None
-    return path
-
-
 def test_heated_run_restarts_bit_for_bit(tmp_path):
-    straight = tmp_path / "straight"
-    sphcli_here("run", CASE, "--end", T, "-q", "-o", straight)
-    split = tmp_path / "split"
-    sphcli_here("run", CASE, "--end", T / 2, "-q", "-o", split)
-    first, _ = read_checkpoint(_newest(split))
-    assert first.time == T / 2
-    assert first.counters["heat_into_walls"] > 0.0  # the walls took heat in the first leg
-    sphcli_here("restart", split, "--end", T, "-q")
-    assert_same_state(_newest(straight), _newest(split))
-    assert probe_files(straight) == probe_files(split)
-    final, _ = read_checkpoint(_newest(straight))
+    straight, _, half = straight_and_split(CASE, NAME, T, tmp_path)
+    assert half.counters["heat_into_walls"] > 0.0  # the walls took heat in the first leg
+    final, _ = read_checkpoint(newest_checkpoint(straight, NAME))
     assert (final.sets["fluid"]["solid_fraction"] > 0.9).any()  # some metal froze

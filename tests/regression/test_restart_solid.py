@@ -6,32 +6,18 @@ rows and the same frames."""
 
 from pathlib import Path
 
-from test_restart import assert_same_state, probe_files, sphcli_here
+from test_restart import newest_checkpoint, straight_and_split
 
-from sphcli.io.checkpoints import CheckpointManager, read_checkpoint
+from sphcli.io.checkpoints import read_checkpoint
 
 CASE = Path(__file__).resolve().parents[1] / "data" / "solid_restart_2d.yaml"
 NAME = "solid_restart_2d"
 T = 0.1
 
 
-def _newest(run_dir: Path) -> Path:
-    path = CheckpointManager(run_dir / "checkpoints", NAME).latest()
-    assert path is not None
-    return path
-
-
 def test_solid_run_restarts_bit_for_bit(tmp_path):
-    straight = tmp_path / "straight"
-    sphcli_here("run", CASE, "--end", T, "-q", "-o", straight)
-    split = tmp_path / "split"
-    sphcli_here("run", CASE, "--end", T / 2, "-q", "-o", split)
-    first, _ = read_checkpoint(_newest(split))
-    assert first.time == T / 2
-    sphcli_here("restart", split, "--end", T, "-q")
-    assert_same_state(_newest(straight), _newest(split))
-    assert probe_files(straight) == probe_files(split)
-    final, _ = read_checkpoint(_newest(straight))
+    straight, _, _ = straight_and_split(CASE, NAME, T, tmp_path)
+    final, _ = read_checkpoint(newest_checkpoint(straight, NAME))
     solid = final.sets["solid"]
     x, body = solid["x"], solid["body"]
     assert (solid["plastic_strain"][body == 1] > 0.0).any()  # it yields under its weight

@@ -140,10 +140,10 @@ BAD = [
         ("materials.rubber.thermal", "thermal (heat conduction) is not available for solids yet"),
     ),
     (
-        "damage_on_solid",
+        "damage_without_weibull_k",
         SOLID_CASE,
         ["materials.rubber.damage={weibull_m: 5.3}"],
-        ("materials.rubber.damage", "damage (Grady-Kipp fracture) is not available for solids"),
+        "materials.rubber.damage.weibull_k: required key is missing",
     ),
     (
         "solid_body_fluid_material",
@@ -265,6 +265,31 @@ BAD = [
         SOLID_CASE,
         ["materials.rubber.type=solidd"],
         "materials.rubber: unknown type 'solidd'; expected one of fluid, solid",
+    ),
+    (
+        "bonded_to_unknown_body",
+        SOLID_CASE,
+        ["bodies[1].bonded_to=anvil"],
+        "bodies[1].bonded_to: bonded_to must name another solid body; 'anvil' is no body"
+        " (solid bodies: die)",
+    ),
+    (
+        "bonded_to_a_fluid",
+        SOLID_CASE,
+        ["bodies[1].bonded_to=pool"],
+        "bodies[1].bonded_to: bonded_to must name another solid body; 'pool' is a fluid body",
+    ),
+    (
+        "bonded_to_itself",
+        SOLID_CASE,
+        ["bodies[1].bonded_to=block"],
+        "bodies[1].bonded_to: bonded_to must name another solid body; 'block' is itself",
+    ),
+    (
+        "bonded_to_on_a_wall",
+        SOLID_CASE,
+        ["bodies[0].bonded_to=block"],
+        "bodies[0].bonded_to: bonded_to is only allowed on solid bodies (this one is a wall body)",
     ),
 ]
 

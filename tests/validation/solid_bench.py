@@ -11,8 +11,9 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
-from validation_bench import Check, Result, load
+from validation_bench import HERE, Check, Result, Runner, load
 
+from sphcli.case import load_case
 from sphcli.physics.solid import elastic_energy
 from sphcli.setup import build_simulation
 
@@ -446,5 +447,73 @@ def run_taylor_bar(spacing: float = 0.0008) -> Result:
         "footprint radius [mm]": f"{1e3 * footprint[-1]:.3f} (initial {1e3 * footprint[0]:.3f})",
         "max plastic strain": f"{float(solid['plastic_strain'].max()):.3f}",
         "trapezoid impulse error / |P(0)|": f"{trapezoid_error:.3g}",
+    }
+    return result
+
+
+GATE_CASE = HERE.parent.parent / "cases" / "elastic_gate_2d.yaml"
+GATE_TOL = 0.05  # issue 13: tip deflection within 5 % of the triangular-load cantilever
+GATE_WINDOW = 0.1  # [s]: the deflection and water level are averaged from here to the end
+GATE_SAMPLE = 0.001  # [s] between samples
+
+
+def gate_deflection(depth: float, length: float, thickness: float, mat, rho_w: float) -> float:
+    """Tip deflection [m] of a cantilever of ``length`` clamped at its foot under still
+    water ``depth`` deep on one side (depth <= length), Euler-Bernoulli in plane strain:
+    the load q(y) = rho_w g (a - y) for y < a acts at the heights y, so
+    w_tip = int_0^a q(y) y^2 (3 L - y) / (6 E' I) dy = rho_w g (L a^4 / 4 - a^5 / 20) / (6 E' I),
+    E' = E / (1 - nu^2), I = t^3 / 12 per metre; a = L gives w0 L^4 / (30 E' I) with
+    w0 = rho_w g L (issue 13)."""
+    e_plane = mat.youngs_modulus / (1.0 - mat.poisson_ratio**2)
+    inertia = thickness**3 / 12.0
+    a, span = depth, length
+    return rho_w * 9.81 * (span * a**4 / 4.0 - a**5 / 20.0) / (6.0 * e_plane * inertia)
+
+
+def run_gate(spacing: float = 0.00125) -> Result:
+    """Validation 5 of issue 13 (cases/elastic_gate_2d.yaml): an elastic plate clamped
+    at its foot, 0.1 m tall and 5 mm thick (E 10 MPa, nu 0.3, rho 1100, plane strain),
+    with water released at rest 0.1 m deep on one side. The tip deflection is the
+    plate's largest x less its initial one, the water level the case's gauge far from
+    the plate; both are averaged over ``GATE_WINDOW`` to the end (the plate swings about
+    its loaded shape and water spills over its tip, so it does not settle). Check: the
+    mean deflection against ``gate_deflection`` at the mean level, within 5 %; the value
+    at the nominal 0.1 m is reported beside it."""
+    case = load_case(GATE_CASE, overrides=[f"particles.spacing={spacing}"])
+    start = time.perf_counter()
+    run = Runner(case)
+    plate = run.state.sets["solid"]
+    tip0 = float(plate["x"][:, 0].max())
+    times, tips, levels = [], [], []
+    while run.state.time < case.time.end - 1e-12:
+        run.run_to(min(run.state.time + GATE_SAMPLE, case.time.end))
+        times.append(run.state.time)
+        tips.append(float(run.state.sets["solid"]["x"][:, 0].max()) - tip0)
+        levels.append(run.probe("level")[0])
+    times, tips, levels = np.array(times), np.array(tips), np.array(levels)
+    window = times >= GATE_WINDOW
+    mean_tip = float(tips[window].mean())
+    mean_level = float(levels[window].mean())
+    mat = case.materials["rubber"]
+    rho_w = case.materials["water"].density
+    reference = gate_deflection(mean_level, 0.1, 0.005, mat, rho_w)
+    nominal = gate_deflection(0.1, 0.1, 0.005, mat, rho_w)
+    result = Result("elastic gate", f"dx={spacing:g}", runtime=time.perf_counter() - start)
+    result.checks.append(
+        Check(
+            "tip deflection error",
+            100 * abs(mean_tip / reference - 1.0),
+            100 * GATE_TOL,
+            "%",
+            f"mean tip deflection {1e3 * mean_tip:.2f} mm over t >= {GATE_WINDOW} s (range"
+            f" {1e3 * tips[window].min():.1f} to {1e3 * tips[window].max():.1f} mm) against"
+            f" {1e3 * reference:.2f} mm at the mean water level {mean_level:.4f} m"
+            f" ({1e3 * nominal:.2f} mm at 0.1 m)",
+        )
+    )
+    result.series = {"time [s]": times, "tip deflection [m]": tips, "water level [m]": levels}
+    result.info = {
+        "reference at 0.1 m [m]": nominal,
+        "particles lost (spilled past the domain)": int(run.count0 - len(run.state.fluid["mass"])),
     }
     return result

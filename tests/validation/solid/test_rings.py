@@ -18,7 +18,13 @@ elastic: 6.4 % lost by PySPH's tf = 5e-5 and 49 % by the separation at t = 3.4e-
 dx = 0.001; 6.0 % and 48 % (t = 3.6e-4) at dx = 0.0005. The loss is in the rings, not
 at the contact (one welded body of both rings loses 55 % by 3.6e-4), and it does not
 follow the solid artificial viscosity: alpha = 0.5 loses 54 %, 0.2 40 %, and alpha = 0
-is unstable (x400 by t = 1e-4); without artificial stress 82 % is lost."""
+is unstable (x400 by t = 1e-4); without artificial stress 82 % is lost. It is not the
+time step either: at cfl 0.1 the loss is 52 %. It falls with the artificial stress's
+strength: epsilon = 0.6 loses 17.6 % (restitution 0.79), 0.8 15.8 %, 1.0 11.3 % (the
+cantilever's period at 10 across is then +2.1 % and -1.2 %, against +4.5 % at the
+default 0.3); taking the artificial viscosity out of the pairs of the two rings at
+epsilon = 1.0 leaves 9.0 %, but particles of the rings then touch (gap 6e-5) and tear
+off a ring. The 6 % lost by t = 5e-5, in the first impact, stays at every setting."""
 
 import pytest
 from solid_bench import run_rings
