@@ -799,6 +799,15 @@ def solid_gathers_fluid(axes, solid, fluid, cells, grid, kern, consts, out):
         hsum = 0.0
         wmax = 0.0
         mat = -1
+        # defined before the sweeps (set in the second): numba 0.68 compiled the use of
+        # these in the second sweep as undefined (NaN accelerations) when they were
+        # first assigned inside it
+        pb = 0.0
+        rhob = 0.0
+        ratio = 0.0
+        ax = 0.0
+        ay = 0.0
+        az = 0.0
         for sweep in range(2):
             if sweep == 1:
                 if wsum <= 0.0:
@@ -809,9 +818,6 @@ def solid_gathers_fluid(axes, solid, fluid, cells, grid, kern, consts, out):
                 wet_p[b] = pb
                 wet_rho[b] = rhob
                 ratio = rhob / rhos[b]
-                ax = 0.0
-                ay = 0.0
-                az = 0.0
             for row in range(offsets.shape[0]):
                 ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(
                     row, cx, cy, cz, grid, fcell_start
