@@ -37,7 +37,7 @@ def fragments(x: np.ndarray, damage: np.ndarray, support: float) -> tuple[int, n
 
 
 def _rod_case(rate: float, spacing: float):
-    end = 0.5 * ROD_LENGTH * rate
+    speed = 0.5 * ROD_LENGTH * rate  # of either held end
     return load(
         "damage",
         "rod",
@@ -45,8 +45,8 @@ def _rod_case(rate: float, spacing: float):
             f"particles.spacing={spacing}",
             f"bodies[0].shape.max=[{ROD_LENGTH!r}, {ROD_THICKNESS * spacing!r}]",
             f'bodies[0].initial.velocity=["{rate!r}*(x - 0.05)", 0.0]',
-            f"bodies[0].held[0].motion.velocity=[{-end!r}, 0.0]",
-            f"bodies[0].held[1].motion.velocity=[{end!r}, 0.0]",
+            f"bodies[0].held[0].motion.velocity=[{-speed!r}, 0.0]",
+            f"bodies[0].held[1].motion.velocity=[{speed!r}, 0.0]",
             f"time.end={ROD_STRAIN / abs(rate)!r}",
         ],
     )
