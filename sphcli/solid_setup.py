@@ -171,10 +171,10 @@ def add_solid_module(case: Case, config: SolverConfig, held_motions: list) -> No
         friction=np.array([body.friction or 0.0 for body in case.bodies]),
         held=[None if m is None else HeldMotion(m, case.dimensions) for m in held_motions],
     )
-    config.extra_modules.append(SolidModule)
-    if has_damage(case):
+    if has_damage(case):  # before the solids (physics/damage.DamageModule)
         table = damage_materials(case, config.materials.names)
         config.extra_modules.append(partial(DamageModule, table))
+    config.extra_modules.append(SolidModule)
 
 
 def solid_pieces(case: Case) -> np.ndarray:

@@ -239,8 +239,10 @@ DAMAGE_FIELDS = (
 class DamageModule(PhysicsModule):
     """Brittle damage of the solids on the seam (physics/module.py; equations in the
     module docstring): the flaws at the start of a run, the local strain and the rate of
-    D^(1/e) in the pair stage, the cap and D after the step. Listed after the solid
-    module, whose ``solid_state`` takes the ``damage`` field."""
+    D^(1/e) in the pair stage, the cap and D after the step. Listed before the solid
+    module, whose ``solid_state`` takes the ``damage`` field: its rates need only the
+    density and S, and its update after the step then comes before the solid module's
+    ``solid_state`` there, so the stress of a frame carries the step's D."""
 
     name = "damage"
 

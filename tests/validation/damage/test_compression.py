@@ -8,8 +8,8 @@ lies within 15 % of the height of a platen); the pattern is symmetric about the
 mid-plane within the flaw noise (the mean over the seeds of the signed top-bottom
 asymmetry of the particles at D > 0.5, when a tenth of the block is there, lies within
 three standard errors of zero: measured -0.086 +- 0.090); the free edges stay less
-damaged than the interior between the platen zones (edge bands over interior at most
-0.024 at dx = 2 mm, 0.15 at 1 mm)."""
+damaged than the interior between the platen zones (edge bands over interior: 0, no
+damage there, at dx = 2 mm for every seed; at most 0.15 at 1 mm)."""
 
 import pytest
 from damage_bench import run_compression
