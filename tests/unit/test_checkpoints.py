@@ -7,6 +7,16 @@ from sphcli.io.checkpoints import CheckpointManager, read_checkpoint, write_chec
 from sphcli.solver.state import FieldSpec, ParticleSet, SimulationState
 
 
+def fill_random(ps: ParticleSet, rng: np.random.Generator) -> None:
+    """Every array of ``ps`` filled with random values over the whole exponent range
+    (integers over +-2^62), so a round trip that loses a bit shows."""
+    for key, arr in ps.arrays.items():
+        if np.issubdtype(arr.dtype, np.integer):
+            ps.arrays[key] = rng.integers(-(2**62), 2**62, size=arr.shape, dtype=np.int64)
+        else:
+            ps.arrays[key] = rng.standard_normal(arr.shape) * 10.0 ** rng.integers(-300, 300)
+
+
 def random_state(dim: int, step: int = 7, seed: int = 0) -> SimulationState:
     rng = np.random.default_rng(seed)
     sets = {}
@@ -14,11 +24,7 @@ def random_state(dim: int, step: int = 7, seed: int = 0) -> SimulationState:
         ps = ParticleSet.empty(name, dim, n)
         ps.add_field(FieldSpec("stress", vector=True))
         ps.add_field(FieldSpec("phase", dtype=np.int64))
-        for key, arr in ps.arrays.items():
-            if np.issubdtype(arr.dtype, np.integer):
-                ps.arrays[key] = rng.integers(-(2**62), 2**62, size=arr.shape, dtype=np.int64)
-            else:
-                ps.arrays[key] = rng.standard_normal(arr.shape) * 10.0 ** rng.integers(-300, 300)
+        fill_random(ps, rng)
         sets[name] = ps
     return SimulationState(
         dim=dim,

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from click.testing import CliRunner
+from test_checkpoints import fill_random
 
 from sphcli.cli import main
 from sphcli.io.checkpoints import read_checkpoint, write_checkpoint
@@ -35,11 +36,7 @@ def solid_state(dim: int, seed: int = 0) -> SimulationState:
             ps.add_field(FieldSpec("x0", vector=True))
         if name != "wall":
             ps.add_field(FieldSpec("colour"))
-        for key, arr in ps.arrays.items():
-            if np.issubdtype(arr.dtype, np.integer):
-                ps.arrays[key] = rng.integers(-(2**62), 2**62, size=arr.shape, dtype=np.int64)
-            else:
-                ps.arrays[key] = rng.standard_normal(arr.shape) * 10.0 ** rng.integers(-300, 300)
+        fill_random(ps, rng)
         sets[name] = ps
     return SimulationState(dim=dim, sets=sets, time=0.1 + 0.2, step=3, dt=1e-6)
 

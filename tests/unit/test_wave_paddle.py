@@ -6,13 +6,12 @@ import math
 
 import numpy as np
 import pytest
+from test_motion import wall_set
 
 from sphcli.case import case_from_dict
 from sphcli.setup import build_config
 from sphcli.solver.config import WallMotion
 from sphcli.solver.motion import WavePaddle, apply_wall_motion, biesel_ratio, wave_number
-from sphcli.solver.simulation import WALL_FIELDS
-from sphcli.solver.state import ParticleSet
 
 G = 9.81
 #: VALIDATION.md section 9 [CALC]: T [s], h [m], k [1/m], L [m], H/S piston, H/S flap
@@ -76,20 +75,6 @@ def test_ramp_and_derivative():
     # the stroke never exceeds S/2
     xs = [paddle.surface(t)[0] for t in np.linspace(0.0, 6.0, 600)]
     assert max(np.abs(xs)) <= 0.5 * paddle.stroke + 1e-15
-
-
-def wall_set(points, body: int) -> ParticleSet:
-    """Wall particles of body ``body`` at ``points``, normals along +x."""
-    pts = np.asarray(points, dtype=float)
-    ps = ParticleSet.empty("wall", pts.shape[1], len(pts))
-    for spec in WALL_FIELDS:
-        ps.add_field(spec)
-    ps["x0"][:] = pts
-    ps["x"][:] = pts
-    ps["normal0"][:, 0] = 1.0
-    ps["normal"][:] = ps["normal0"]
-    ps["body"][:] = body
-    return ps
 
 
 def _paddle_case(motion: dict, dim: int = 2) -> dict:
