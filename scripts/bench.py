@@ -1,7 +1,7 @@
 #!/usr/bin/env python
 """Benchmarks of the sphcli solver (issue 5), against the yardstick of the same run.
 
-usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,h,b,c,s,d,f] [--json FILE]
+usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,h,r,b,c,s,d,f] [--json FILE]
                                [--stability] [--no-startup] [--no-tts] [--loop-seconds S]
 
 Cases
@@ -23,6 +23,10 @@ Cases
      H = 1 GPa) spinning, shearing and compressing (v = (50 y', -50 x' + 20 z', -100 z')
      about its centre, 1/s), no walls, no gravity; dx = 0.004 (27,000 particles). Its
      solid pass per particle against case f's fluid pass is the issue's cost bar (<= 2)
+  r  case a with a floating body: a 0.4 m x 0.4 m box of density 500 (a rigid body,
+     physics/rigid.py) resting on the floor at x = 2.5 m, which the surge carries off;
+     its step cost against case a's is the cost of the rigid module (its forces,
+     contact and placement)
   d  case s as a brittle solid: the same cube and motion with Grady-Kipp damage on the
      steel (Weibull k = 1e30 m^-3, m = 6: the weakest flaw opens at a strain of 2.7e-5,
      so flaws activate and damage grows in the timed steps); its damage pass per
@@ -30,7 +34,7 @@ Cases
   f  case s as water (c_s = 20 m/s, mu = 1e-3, v = (y', -x', 0)): the fluid pass of the
      same 3D lattice
   quick sizes: a at dx = 0.02 (6,818), b at dx = 0.038 (39,200), c at 30k and 100k,
-     s, d and f at dx = 0.006 (8,000)
+     r at dx = 0.02 (7,022), s, d and f at dx = 0.006 (8,000)
 
 Every measurement runs in a fresh subprocess (this script with ``--child``): the case
 is built, a few warm-up steps compile (or load from the numba cache) the kernels, then
@@ -91,6 +95,7 @@ PHASES = (
     "rheology",
     "solid",
     "damage",
+    "rigid",
     "integrate",
     "reorder",
 )
@@ -102,6 +107,7 @@ PHASE_LABELS = {
     "rheology": "viscosity laws",
     "solid": "solids (stress, contact)",
     "damage": "damage (flaws, growth)",
+    "rigid": "rigid bodies (forces, contact)",
     "integrate": "integration",
     "reorder": "reorder",
     "other": "other (dt, exits, python)",
@@ -165,6 +171,23 @@ def case_h(dx: float, end: float = 2.0) -> dict:
     data["materials"]["water"]["thermal"] = {"conductivity": 0.6, "specific_heat": 4180.0}
     data["bodies"][0]["initial"]["temperature"] = 350.0
     data["bodies"][1]["thermal"] = {"temperature": 300.0}
+    return data
+
+
+def case_r(dx: float, end: float = 2.0) -> dict:
+    """Case a with a floating box resting on the floor in the surge's path (module
+    docstring); against case a it gives the cost of the rigid module."""
+    data = case_a(dx, end)
+    data["name"] = "bench_dam_break_2d_rigid"
+    data["description"] = "benchmark case r: case a with a floating box"
+    data["bodies"].append(
+        {
+            "name": "box",
+            "role": "rigid",
+            "shape": {"type": "box", "min": [2.5, 0.0], "max": [2.9, 0.4]},
+            "density": 500.0,
+        }
+    )
     return data
 
 
@@ -302,6 +325,7 @@ def case_f(dx: float, end: float = 1.0) -> dict:
 CASE_BUILDERS = {
     "a": case_a,
     "h": case_h,
+    "r": case_r,
     "b": case_b,
     "c": case_c,
     "s": case_s,
@@ -311,6 +335,7 @@ CASE_BUILDERS = {
 CASE_TITLES = {
     "a": "2D dam break (PySPH)",
     "h": "2D dam break with heat",
+    "r": "2D dam break with a floating box",
     "b": "3D SPHERIC bm 2",
     "c": "3D tank (scaling)",
     "s": "3D elastoplastic cube",
@@ -324,6 +349,7 @@ SIZES = {
     "full": {
         "a": [("a", "dx=0.01", 0.01, 23_618)],
         "h": [("h", "dx=0.01", 0.01, 23_618)],
+        "r": [("r", "dx=0.01", 0.01, 24_062)],
         "b": [("b", "~300k", 0.016, 309_595)],
         "c": [
             ("c", "~30k", 0.032, 31_480),
@@ -337,6 +363,7 @@ SIZES = {
     "quick": {
         "a": [("a", "dx=0.02", 0.02, 6_818)],
         "h": [("h", "dx=0.02", 0.02, 6_818)],
+        "r": [("r", "dx=0.02", 0.02, 7_022)],
         "b": [("b", "~40k", 0.038, 39_200)],
         "c": [("c", "~30k", 0.032, 31_480), ("c", "~100k", 0.02, 101_208)],
         "s": [("s", "dx=0.006", 0.006, 8_000)],
@@ -1318,7 +1345,7 @@ def main(argv: list[str] | None = None) -> int:
         help="thread counts, comma-separated (default 1,2); a single N means 1,N",
     )
     ap.add_argument(
-        "--cases", default="a,h,b,c,s,d,f", help="cases to run, comma-separated (a,h,b,c,s,d,f)"
+        "--cases", default="a,h,r,b,c,s,d,f", help="cases to run, comma-separated (a,h,r,b,c,s,d,f)"
     )
     ap.add_argument("--json", type=Path, help="write the records and derived numbers here")
     ap.add_argument("--stability", action="store_true", help="also run case a to t = 2 s")
@@ -1380,7 +1407,7 @@ def main(argv: list[str] | None = None) -> int:
     for case in cases:
         for key, label, dx, n_est in SIZES[mode][case]:
             spec = {"case": key, "dx": dx}
-            dim = 2 if key in ("a", "h") else 3
+            dim = 2 if key in ("a", "h", "r") else 3
             for t in threads:
                 log(f"case {key} {label} (dx={dx}), {t} thread(s) ...")
                 # yardstick before and after (drift on a shared machine), ours between

@@ -15,6 +15,8 @@ Files (all deterministic; rerun after changing a dimension below and commit the 
   lava_slope.csv        heightmap grid for cases/lava_runout_3d.yaml
   koyna_ground_motion.csv  synthetic ground acceleration (t, ax, ay) for
                         cases/koyna_dam_2d.yaml
+  tsunami_coast.csv     heightmap grid of a sloping coast with a bay for
+                        cases/tsunami_coast_3d.yaml
 
 The cavity is a union of axis-aligned boxes. Its surface is made exactly and with few
 triangles: the box faces' coordinates cut space into a rectilinear grid of cells, a cell
@@ -222,6 +224,37 @@ def write_lava_slope(path: Path) -> None:
     path.write_text(header + rows + "\n")
 
 
+# --- the coast of cases/tsunami_coast_3d.yaml ------------------------------------------
+#: grid: x from -0.4 to 6.4 m, y from 0 to 1.0 m, node spacing 0.05 m (137 x 21 nodes)
+COAST_X = np.linspace(-0.4, 6.4, 137)
+COAST_Y = np.linspace(0.0, 1.0, 21)
+
+
+def coast_height(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Coast z(x, y) [m]: a flat sea bed at 0.2 m (the heightmap's wall band, 3 layers
+    at 0.05 m, needs it above z = 0) that rises at 1:5 from x = 3 m, through the still
+    water level 0.7 m at x = 5.5 m, onto land; a bay 0.1 m deep, centred at y = 0.5 m
+    and 0.25 m wide, cuts the slope and the land."""
+    rise = 0.2 * 0.2 * np.logaddexp(0.0, (x - 3.0) / 0.2)  # slope 0.2, rounded over 0.2 m
+    bay = 0.1 * np.exp(-(((y - 0.5) / 0.25) ** 2)) * np.clip((x - 3.0) / 2.5, 0.0, 1.0)
+    return 0.2 + rise - bay
+
+
+def write_coast(path: Path) -> None:
+    """CSV grid of coast heights, rows of constant y (row 0 at y = 0)."""
+    xx, yy = np.meshgrid(COAST_X, COAST_Y)
+    z = coast_height(xx, yy)
+    header = (
+        "# coast heights [m] for cases/tsunami_coast_3d.yaml, written by\n"
+        "# scripts/make_case_geometry.py: 21 rows (y = 0 ... 1 m) x 137 columns\n"
+        "# (x = -0.4 ... 6.4 m), node spacing 0.05 m;\n"
+        "# z = 0.2 + 0.04 ln(1 + exp((x - 3) / 0.2))\n"
+        "#     - 0.1 exp(-((y - 0.5) / 0.25)^2) clip((x - 3) / 2.5, 0, 1)\n"
+    )
+    rows = "\n".join(",".join(f"{v:.5f}" for v in row) for row in z)
+    path.write_text(header + rows + "\n")
+
+
 # --- the ground motion of cases/koyna_dam_2d.yaml --------------------------------------
 #: peak ground accelerations [g]: horizontal (across the dam) and vertical, the peaks
 #: usually quoted for the transverse and vertical components of the 1967 Koyna record
@@ -378,6 +411,9 @@ def main() -> None:
     csv = args.out / "koyna_ground_motion.csv"
     write_ground_motion(csv)
     print(f"{csv}: {int(round(KOYNA_END / KOYNA_DT)) + 1} rows")
+    csv = args.out / "tsunami_coast.csv"
+    write_coast(csv)
+    print(f"{csv}: {len(COAST_Y)} x {len(COAST_X)} heights")
 
 
 if __name__ == "__main__":

@@ -8,7 +8,10 @@ hydrostatic_2d, hydrostatic_3d, poiseuille, couette, taylor_green, dam_break,
 dam_break_fine, spheric2, conservation; heat and rheology (heat_bench.py,
 rheology_bench.py); solids (solid_bench.py): cantilever, cantilever_operator, rings,
 taylor_bar, elastic_gate; brittle damage (damage_bench.py): rod_fragments, compression;
-wave makers and damping zones (wave_bench.py): wave_piston, wave_flap.
+floating bodies and moorings (floating_bench.py): floating_draft, floating_heave,
+rise_and_sink, tendon_in_air, tendon_in_water;
+wave makers and damping zones (wave_bench.py): wave_piston, wave_flap, wave_forcing,
+wave_solitary, wave_focused.
 ``--quick`` runs the coarse resolutions of the default test suite (and SPHERIC 2 at
 0.05 m to t = 1.5 s). Writes DIR/report.md (one row per check: benchmark, resolution,
 measured error, tolerance, pass/fail) and one PNG per benchmark (simulation against
@@ -35,6 +38,7 @@ sys.path.insert(0, str(ROOT / "tests" / "validation"))
 
 import analytic  # noqa: E402
 import damage_bench as damage  # noqa: E402
+import floating_bench as floating  # noqa: E402
 import heat_bench as heat  # noqa: E402
 import rheology_bench as rheo  # noqa: E402
 import solid_bench as solid  # noqa: E402
@@ -154,6 +158,41 @@ BENCHMARKS = {
     "wave_flap": (
         lambda: [waves.run_flap(0.04), waves.run_flap(0.02)],
         lambda: waves.run_flap(0.04),
+    ),
+    "wave_forcing": (
+        lambda: [waves.run_forcing(0.05), waves.run_forcing(0.025)],
+        lambda: waves.run_forcing(0.05),
+    ),
+    "wave_solitary": (
+        lambda: [waves.run_solitary(0.05), waves.run_solitary(0.025)],
+        lambda: waves.run_solitary(0.05),
+    ),
+    "wave_focused": (
+        lambda: [waves.run_focused(0.05), waves.run_focused(0.025)],
+        lambda: waves.run_focused(0.05),
+    ),
+    # floating rigid bodies (issue 15): 10 and 20 particles in the box's height (the
+    # draft: 20 and 40), 20 and 40 across the heaving box
+    "floating_draft": (
+        lambda: [floating.run_draft(0.01), floating.run_draft(0.005)],
+        lambda: floating.run_draft(0.02),
+    ),
+    "floating_heave": (
+        lambda: [floating.run_heave(0.025), floating.run_heave(0.0125)],
+        lambda: floating.run_heave(0.025),
+    ),
+    "rise_and_sink": (
+        lambda: [floating.run_rise_sink(0.02), floating.run_rise_sink(0.01)],
+        lambda: floating.run_rise_sink(0.02),
+    ),
+    # moorings (issue 15): the box 10 and 20 particles across
+    "tendon_in_air": (
+        lambda: [floating.run_hanging(0.02), floating.run_hanging(0.01)],
+        lambda: floating.run_hanging(0.02),
+    ),
+    "tendon_in_water": (
+        lambda: [floating.run_tethered(0.02), floating.run_tethered(0.01)],
+        lambda: floating.run_tethered(0.02),
     ),
 }
 
@@ -369,13 +408,48 @@ def _plot_gate(res, ax):
 def _plot_waves(res, ax):
     s = res.series
     t = s["t"]
-    for name in waves.GAUGES:
+    for name in s.get("gauges", waves.GAUGES):
         ax.plot(t, s[name] - s["depth"], label=f"{name} (SPH)")
-    for level in (0.5 * s["height"], -0.5 * s["height"]):
+    if "levels" in s:  # the solitary wave's H, the focused group's A
+        levels, label = s["levels"]
+    else:
+        levels, label = (0.5 * s["height"], -0.5 * s["height"]), "target +- H/2 (linear theory)"
+    for level in levels:
         ax.axhline(level, color="k", ls="--", lw=0.8)
-    ax.plot([], [], "k--", lw=0.8, label="target +- H/2 (linear theory)")
+    ax.plot([], [], "k--", lw=0.8, label=label)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("surface elevation [m]")
+    ax.legend(fontsize=7)
+
+
+def _plot_floating(res, ax):
+    """Draft, heave, the rising and sinking boxes, the tendons: the measured series
+    against their references."""
+    s = res.series
+    if "draft" in s:
+        t, draft, ref = s["draft"]
+        ax.plot(t, draft, label="draft (SPH)")
+        ax.axhline(ref, color="k", ls="--", lw=0.8, label="(rho_b / rho_w) D")
+        ax.set_ylabel("draft [m]")
+    elif "heave" in s or "bounce" in s:
+        t, y, extrema, period = s.get("heave", s.get("bounce"))
+        ax.plot(t, y, label="centre of mass (SPH)")
+        for e in extrema:
+            ax.axvline(e, color="0.6", lw=0.5)
+        ax.plot([], [], color="0.6", lw=0.5, label=f"extrema (reference period {period:.4g} s)")
+        ax.set_ylabel("height [m]")
+    elif "boxes" in s:
+        t, light, dense, level = s["boxes"]
+        ax.plot(t, light, label="light box (rho 500)")
+        ax.plot(t, dense, label="dense box (rho 2000)")
+        ax.plot(t, level, "k--", lw=0.8, label="still-water level")
+        ax.set_ylabel("centre height [m]")
+    elif "tension" in s:
+        t, tension, ref = s["tension"]
+        ax.plot(t, tension, label="fairlead tension (MoorDyn)")
+        ax.axhline(ref, color="k", ls="--", lw=0.8, label="buoyancy - weight")
+        ax.set_ylabel("tension [N]")
+    ax.set_xlabel("t [s]")
     ax.legend(fontsize=7)
 
 
@@ -412,6 +486,9 @@ def plot(res, path: Path) -> bool:
     elif b.startswith("wave_flume"):
         fig, ax = plt.subplots(figsize=(7, 4))
         _plot_waves(res, ax)
+    elif b.startswith(("floating", "rising", "hanging", "tethered")):
+        fig, ax = plt.subplots(figsize=(7, 4))
+        _plot_floating(res, ax)
     elif res.series and any(k in res.series for k in ("T", "front", "u")):
         fig, ax = plt.subplots(figsize=(6, 4))
         _plot_profile(res, ax)

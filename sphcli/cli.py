@@ -255,14 +255,31 @@ def postprocess_probes(run_dir, probes_file, plot):
     help="frame field to colour by (vectors show their magnitude)",
 )
 @click.option("--times", multiple=True, type=float, help="times to render (default: all frames)")
-def postprocess_render(run_dir, field, times):
+@click.option(
+    "--window",
+    type=(float, float, float, float),
+    default=None,
+    metavar="XMIN XMAX YMIN YMAX",
+    help="draw only this part [m] (3D: x and z), the particles larger",
+)
+@click.option(
+    "--section",
+    type=float,
+    default=None,
+    metavar="Y",
+    help="3D: draw only the particles within half a spacing of the plane y = Y [m]",
+)
+def postprocess_render(run_dir, field, times, window, section):
     """PNG pictures of a field from the frames of RUN_DIR into RUN_DIR/render/."""
     from sphcli.plots import render_frames
 
     root = Path(run_dir)
     case = _run_case(root)
+    if window is not None and not (window[0] < window[1] and window[2] < window[3]):
+        _fail(f"--window {' '.join(f'{w:g}' for w in window)}: needs XMIN < XMAX and YMIN < YMAX")
     try:
-        paths = render_frames(root, case.dimensions, field, list(times) or None)
+        cut = None if section is None else (section, 0.5 * case.particles.spacing * (1 + 1e-6))
+        paths = render_frames(root, case.dimensions, field, list(times) or None, window, cut)
     except KeyError as exc:
         _fail(str(exc.args[0]))
     for p in paths:

@@ -28,8 +28,18 @@ def plot_probe_csv(path: Path) -> Path:
     return out
 
 
-def render_frames(run_dir: Path, dim: int, field: str, times: list[float] | None) -> list[Path]:
-    """Scatter pictures of ``field``: 2D in the plane, 3D projected on x-z."""
+def render_frames(
+    run_dir: Path,
+    dim: int,
+    field: str,
+    times: list[float] | None,
+    window: tuple[float, float, float, float] | None = None,
+    section: tuple[float, float] | None = None,
+) -> list[Path]:
+    """Scatter pictures of ``field``: 2D in the plane, 3D projected on x-z (with
+    ``section`` = (y0, half width) [m] only the particles within the half width of the
+    plane y = y0: a section); with ``window`` = (x min, x max, y min, y max) of the
+    picture's axes [m] only that part, with the particles drawn larger."""
     frames = list_frames(run_dir)
     if times is not None:
         chosen = []
@@ -52,12 +62,29 @@ def render_frames(run_dir: Path, dim: int, field: str, times: list[float] | None
         x = arrays["x"]
         ix, iy = (0, 1) if dim == 2 else (0, 2)
         fluid = arrays["kind"] == 0
+        if section is not None and dim == 3:
+            near = np.abs(x[:, 1] - section[0]) <= section[1]
+            x, values, fluid = x[near], values[near], fluid[near]
+        size = 1.0
+        if window is not None:
+            inside = (
+                (x[:, ix] >= window[0])
+                & (x[:, ix] <= window[1])
+                & (x[:, iy] >= window[2])
+                & (x[:, iy] <= window[3])
+            )
+            x, values, fluid = x[inside], values[inside], fluid[inside]
+            size = 12.0
         fig, ax = plt.subplots(figsize=(7, 5))
-        ax.scatter(x[~fluid, ix], x[~fluid, iy], s=1, c="0.6")
-        sc = ax.scatter(x[fluid, ix], x[fluid, iy], s=2, c=values[fluid], cmap="viridis")
+        ax.scatter(x[~fluid, ix], x[~fluid, iy], s=size, c="0.6")
+        sc = ax.scatter(x[fluid, ix], x[fluid, iy], s=2 * size, c=values[fluid], cmap="viridis")
         fig.colorbar(sc, ax=ax, label=field)
         ax.set_aspect("equal")
-        ax.set_title(f"{field} at t = {t:.4g} s")
+        if window is not None:
+            ax.set_xlim(window[0], window[1])
+            ax.set_ylim(window[2], window[3])
+        where = "" if section is None or dim != 3 else f", section y = {section[0]:g} m"
+        ax.set_title(f"{field} at t = {t:.4g} s{where}")
         fig.tight_layout()
         out = out_dir / f"{field}_{path.stem}.png"
         fig.savefig(out, dpi=120)

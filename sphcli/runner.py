@@ -256,6 +256,7 @@ class Run:
             self._checkpoint()
 
     def _checkpoint(self, continuation: SimulationState | None = None) -> Path:
+        self.sim.store_state()
         path = self.checkpoints.write(self.sim.state, self._meta(), continuation)
         self.record.write(
             steps=self.sim.state.step,
@@ -278,6 +279,7 @@ class Run:
         def keep_continuation() -> None:
             # Simulation.run shortens the next step when it would pass ``end``
             if st.time < end - eps and st.time + st.dt > end:
+                sim.store_state()
                 self.continuation = copy.deepcopy(st)
 
         keep_continuation()

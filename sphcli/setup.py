@@ -17,7 +17,6 @@ which a start at P = P_b would have to build acoustically).
 """
 
 import math
-from functools import partial
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -44,15 +43,17 @@ from sphcli.io.probes import ProbeContext
 from sphcli.io.tables import interpolate_rows, parse_time_table
 from sphcli.physics import kernels
 from sphcli.physics.boundary import BOUNDARY_METHODS
-from sphcli.physics.damping import DampingModule, Zone, zone_extent, zone_particles
 from sphcli.physics.fluid import viscous_xi
 from sphcli.physics.module import FieldSpec
 from sphcli.rheology_setup import add_rheology_module, newtonian_viscosity
+from sphcli.rigid_setup import add_rigid_module, free_rigid_bodies
 from sphcli.solid_setup import add_solid_fields, add_solid_module, held_groups
 from sphcli.solver.config import MaterialTable, SolverConfig, WallMotion
 from sphcli.solver.inlets import InletSource
 from sphcli.solver.motion import (
     GroundMotion,
+    IrregularPaddle,
+    SolitaryPaddle,
     TimeSignal,
     WavePaddle,
     parse_ground_motion,
@@ -61,6 +62,10 @@ from sphcli.solver.motion import (
 from sphcli.solver.outlets import OutletSink
 from sphcli.solver.simulation import WALL_FIELDS, Simulation
 from sphcli.solver.state import ParticleSet, SimulationState
+from sphcli.wave_setup import add_damping_module, add_wave_forcing_module, check_zones
+
+#: roles built as wall particles (a rigid body is a wall band that moves as one body)
+WALL_ROLES = ("wall", "rigid")
 
 
 def _pad3(vector) -> np.ndarray:
@@ -190,10 +195,11 @@ def _motion(case: Case, index: int, m, panel: float, path: str) -> WallMotion:
 
 
 def _wave_paddle(case: Case, index: int, m, path: str, start: float, stop: float) -> WallMotion:
-    """The resolved wave paddle ``m`` of body ``index`` (solver/motion.py): the wave
-    number and stroke from the case's |g|, the unit wave direction (horizontal) and, for
-    a flap, the unit hinge axis a with a x up = e (a positive angle moves the top along
-    the wave direction)."""
+    """The resolved wave paddle ``m`` of body ``index`` (solver/motion.py): a regular,
+    irregular (JONSWAP, random or focused; the focus time counted from the motion's
+    start) or solitary paddle, its wave numbers and strokes from the case's |g|, the
+    unit wave direction (horizontal) and, for a flap, the unit hinge axis a with
+    a x up = e (a positive angle moves the top along the wave direction)."""
     g = _pad3(case.gravity)
     g_abs = float(np.linalg.norm(g))
     if g_abs == 0.0:
@@ -210,8 +216,28 @@ def _wave_paddle(case: Case, index: int, m, path: str, start: float, stop: float
             "the wave direction must be horizontal (normal to gravity); it is"
             f" {math.degrees(math.asin(min(1.0, abs(float(e @ up))))):.3g} degrees off it",
         )
-    paddle = WavePaddle(m.kind, m.height, m.period, m.depth, m.ramp, g_abs)
-    if m.kind == "piston":
+    if m.kind == "irregular":
+        focus = None
+        if m.focus is not None:
+            focus = (m.focus.time - start, m.focus.position, m.focus.crest)
+        paddle = IrregularPaddle(
+            m.paddle,
+            m.peak_period,
+            m.depth,
+            m.ramp,
+            g_abs,
+            significant_height=m.significant_height,
+            gamma=m.gamma,
+            components=m.components,
+            band=tuple(m.band),
+            seed=m.seed,
+            focus=focus,
+        )
+    elif m.kind == "solitary":
+        paddle = SolitaryPaddle(m.height, m.depth, g_abs)
+    else:
+        paddle = WavePaddle(m.kind, m.height, m.period, m.depth, m.ramp, g_abs)
+    if paddle.kind == "piston":
         return WallMotion(index, "wave_paddle", signals=[paddle], vector=e, start=start, stop=stop)
     axis = np.cross(up, e)
     if m.axis is not None:
@@ -233,51 +259,6 @@ def _wave_paddle(case: Case, index: int, m, path: str, start: float, stop: float
         start=start,
         stop=stop,
     )
-
-
-def damping_zones(case: Case) -> list[Zone]:
-    """The resolved damping zones of the case (physics/damping.py): each zone's extent
-    along its direction is that of its region's bounding box."""
-    zones = []
-    for i, z in enumerate(case.damping_zones):
-        path = f"damping_zones[{i}]"
-        try:
-            shape = build_shape(z.region, case.dimensions, case.base_dir)
-        except GeometryError as exc:
-            raise _case_error(case, f"{path}.region", str(exc)) from exc
-        lo, hi = (np.asarray(b, dtype=float) for b in shape.bounds())
-        e = np.asarray(z.direction, dtype=float)
-        e /= np.linalg.norm(e)
-        start, length = zone_extent(lo, hi, e)
-        if not (math.isfinite(length) and length > 0.0):
-            raise _case_error(
-                case,
-                f"{path}.region",
-                f"damping zone {z.name!r} has no finite extent along its direction",
-            )
-        zones.append(Zone(z.name, shape, lo, hi, e, start, length, z.strength))
-    return zones
-
-
-def add_damping_module(case: Case, config: SolverConfig) -> None:
-    """Damping zones on: their module in ``config`` (no-op without zones)."""
-    if case.damping_zones:
-        config.extra_modules.append(partial(DampingModule, damping_zones(case)))
-
-
-def _check_damping_zones(case: Case, fluid: ParticleSet) -> None:
-    """Every damping zone holds fluid at t = 0 (a zone outside the water, or outside the
-    domain, would do nothing), unless inlets may bring fluid later."""
-    if case.inlets:
-        return
-    for i, zone in enumerate(damping_zones(case)):
-        if not len(zone_particles(zone, fluid["x"])):
-            raise _case_error(
-                case,
-                f"damping_zones[{i}].region",
-                f"damping zone {zone.name!r} holds no fluid particle at t = 0 (it lies"
-                " outside the water or the domain)",
-            )
 
 
 def _check_periodic(case: Case, support: float) -> None:
@@ -420,7 +401,7 @@ def build_config(case: Case) -> SolverConfig:
     motions = [
         _motion(case, i, body.motion, panel, f"bodies[{i}].motion")
         for i, body in enumerate(case.bodies)
-        if body.motion is not None and body.role == "wall"
+        if body.motion is not None and body.role in WALL_ROLES
     ]
     config = SolverConfig(
         dim=dim,
@@ -462,6 +443,8 @@ def build_config(case: Case) -> SolverConfig:
     ]
     add_solid_module(case, config, held)
     add_damping_module(case, config)
+    add_wave_forcing_module(case, config)
+    add_rigid_module(case, config)
     return config
 
 
@@ -473,18 +456,21 @@ def _shape(case: Case, index: int, body):
 
 
 def _unsupported(case: Case) -> None:
-    for i, body in enumerate(case.bodies):
-        if body.role == "rigid":
-            raise _case_error(
-                case,
-                f"bodies[{i}].role",
-                "role 'rigid' is not implemented yet; use fluid, solid or wall",
-            )
+    free = free_rigid_bodies(case)
+    solids = [i for i, b in enumerate(case.bodies) if b.role == "solid"]
+    if free and solids:
+        raise _case_error(
+            case,
+            f"bodies[{free[0]}].role",
+            "free rigid bodies and solid bodies in one case are not supported yet (a solid"
+            " would not push back on the rigid body); give the rigid body a motion, or"
+            " make it a solid",
+        )
 
 
 def _wall_shapes(case: Case) -> dict:
     """The shapes of the wall bodies by body index (built once: a mesh may be costly)."""
-    return {i: _shape(case, i, b) for i, b in enumerate(case.bodies) if b.role == "wall"}
+    return {i: _shape(case, i, b) for i, b in enumerate(case.bodies) if b.role in WALL_ROLES}
 
 
 def _wall_material(case: Case, body) -> str:
@@ -512,7 +498,7 @@ def build_walls(case: Case, config: SolverConfig, shapes: dict | None = None) ->
     layers = wall_layers(case)
     chunks = []
     for i, body in enumerate(case.bodies):
-        if body.role != "wall":
+        if body.role not in WALL_ROLES:
             continue
         shape = shapes[i]
         try:
@@ -761,7 +747,7 @@ def build_state(case: Case, config: SolverConfig) -> SimulationState:
     wall = build_walls(case, config, shapes)
     fills = fill_bodies(case, wall, shapes)
     fluid = build_fluid(case, config, fills)
-    _check_damping_zones(case, fluid)
+    check_zones(case, fluid)
     sets = {"fluid": fluid, "wall": wall}
     if has_solids(case):
         sets["solid"] = build_solid(case, config, fills)
@@ -789,6 +775,8 @@ def probe_context(case: Case, config: SolverConfig) -> ProbeContext:
         gravity=config.gravity[: case.dimensions].copy(),
         material_ids={name: i for i, name in enumerate(config.materials.names)},
         body_ids={b.name: i for i, b in enumerate(case.bodies)},
+        rigid_rows={body: row for row, body in enumerate(free_rigid_bodies(case))},
+        mooring_rows={m.name: row for row, m in enumerate(case.moorings)},
         heat=config.heat is not None,
         solid=config.solid.materials if config.solid is not None else None,
         solid_material_ids=frozenset(

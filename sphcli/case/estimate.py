@@ -83,7 +83,7 @@ def estimate_particles(case: Case) -> dict[str, int]:
     counts: dict[str, int] = {}
     for body in case.bodies:
         volume, area = shape_measures(body.shape, dim, domain, body.open_faces)
-        if body.role == "wall":
+        if body.role in ("wall", "rigid"):
             n = area / dx ** (dim - 1) * wall_layers(case)
         else:
             n = volume / dx**dim

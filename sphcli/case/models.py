@@ -46,6 +46,7 @@ from sphcli.case.heat import THERMAL_FIELDS, WallThermal, heat_checks
 # the material models live in materials.py (re-exported here for existing imports)
 from sphcli.case.materials import FluidMaterial
 from sphcli.case.materials import TaitEOS as TaitEOS
+from sphcli.case.moorings import Mooring, mooring_checks
 from sphcli.case.solids import (
     FILLED_ROLES,
     MARKER_FIELDS,
@@ -339,25 +340,73 @@ class TableMotion(_MotionBase):
     )
 
 
+class WaveFocus(CaseModel):
+    """Where and when the crests of a focused wave group meet (linear theory;
+    solver/motion.py: amplitudes of the spectrum's shape summing to ``crest``)."""
+
+    time: NonNegativeFloat = Field(
+        description="simulation time t_f at which the crests meet [s]; after the motion's start"
+    )
+    position: NonNegativeFloat = Field(
+        description="distance x_f from the paddle's rest position, along `direction`,"
+        " where they meet [m]; a few depths out (linear far-field theory)"
+    )
+    crest: PositiveFloat = Field(
+        description="linear crest elevation at the focus, A = sum of the component amplitudes [m]"
+    )
+
+
+#: keys of each wave-paddle kind beyond depth, direction, start and stop
+_PADDLE_KEYS = {
+    "piston": ("height", "period", "ramp"),
+    "flap": ("height", "period", "ramp", "hinge", "axis"),
+    "irregular": (
+        "spectrum",
+        "significant_height",
+        "peak_period",
+        "gamma",
+        "seed",
+        "components",
+        "band",
+        "paddle",
+        "focus",
+        "ramp",
+        "hinge",
+        "axis",
+    ),
+    "solitary": ("height",),
+}
+
+
 class WavePaddleMotion(_MotionBase):
-    """A wave maker: a piston or a flap moved to make a regular linear wave of a target
-    height and period (solver/motion.py: the stroke from Biesel's transfer function,
-    the wave number from the linear dispersion relation with the case's |g|, a smooth
-    ramp). Wall bodies only. Regular waves from a piston or a flap only: irregular
-    (JONSWAP), focused and solitary paddles are not implemented yet."""
+    """A wave maker (solver/motion.py), wall bodies only: a piston or a flap making a
+    regular linear wave of a target height and period (the stroke from Biesel's transfer
+    function, the wave number from the linear dispersion relation with the case's |g|, a
+    smooth ramp); ``irregular``: a JONSWAP sea, random-phased (``significant_height``,
+    ``seed``) or focused (``focus``: a rogue wave), each component's stroke from Biesel's
+    function, from a piston or a flap (``paddle``); ``solitary``: Goring's piston motion
+    for a solitary wave of ``height``."""
 
     type: Literal["wave_paddle"] = Field(default="wave_paddle", description="motion: wave_paddle")
-    kind: Literal["piston", "flap"] = Field(
+    kind: Literal["piston", "flap", "irregular", "solitary"] = Field(
         description="piston (translates along `direction`) or flap (turns about its hinge"
-        " at the bed); regular waves only"
+        " at the bed): regular waves; irregular: a JONSWAP sea or a focused group;"
+        " solitary: one solitary wave from a piston"
     )
-    height: PositiveFloat = Field(description="target wave height H, crest to trough [m]")
-    period: PositiveFloat = Field(description="wave period T [s]")
+    height: PositiveFloat | None = Field(
+        default=None,
+        description="piston, flap: target wave height H, crest to trough [m]; solitary:"
+        " the crest's height above still water [m]",
+    )
+    period: PositiveFloat | None = Field(
+        default=None, description="piston, flap: wave period T [s]"
+    )
     depth: PositiveFloat = Field(description="still-water depth h at the paddle [m]")
     ramp: NonNegativeFloat | None = Field(
         default=None,
         description="time over which the stroke rises smoothly from 0, (1 - cos(pi t /"
-        " ramp)) / 2 [s]; default two periods",
+        " ramp)) / 2 [s]; default two periods (irregular: two peak periods); not for"
+        " solitary",
     )
     hinge: Vector | None = Field(
         default=None,
@@ -373,16 +422,123 @@ class WavePaddleMotion(_MotionBase):
         default=None,
         description="direction the waves travel, horizontal (normalised) [-]; default +x",
     )
+    spectrum: Literal["jonswap"] | None = Field(
+        default=None, description="irregular: the spectrum, jonswap (default)"
+    )
+    significant_height: PositiveFloat | None = Field(
+        default=None,
+        description="irregular, random sea: significant wave height H_s = 4 sqrt(m0) [m]",
+    )
+    peak_period: PositiveFloat | None = Field(
+        default=None, description="irregular: peak period T_p = 1 / f_p [s]"
+    )
+    gamma: float | None = Field(
+        default=None,
+        ge=1.0,
+        allow_inf_nan=False,
+        description="irregular: JONSWAP peak enhancement [-] (1: Pierson-Moskowitz); default 3.3",
+    )
+    seed: int | None = Field(
+        default=None,
+        ge=0,
+        description="irregular, random sea: seed of the random phases [-]; default 1",
+    )
+    components: int | None = Field(
+        default=None,
+        ge=2,
+        description="irregular: number of frequency components [-], of equal width;"
+        " default 100 (with the default band the sea repeats after 0.4 components peak"
+        " periods)",
+    )
+    band: list[PositiveFloat] | None = Field(
+        default=None,
+        description="irregular: lowest and highest frequency of the components, in peak"
+        " frequencies [-]; default [0.5, 3.0]",
+    )
+    paddle: Literal["piston", "flap"] | None = Field(
+        default=None,
+        description="irregular: the paddle, piston (default) or flap (give hinge)",
+    )
+    focus: WaveFocus | None = Field(
+        default=None,
+        description="irregular: a focused group whose crests meet at `position` at `time`"
+        " with linear elevation `crest` (replaces significant_height and seed)",
+    )
 
     @model_validator(mode="after")
     def _kind_keys(self) -> WavePaddleMotion:
-        if self.kind == "flap" and self.hinge is None:
+        kind = self.kind
+        # a piston's hinge or axis is refused below, with the flap's message
+        allowed = _PADDLE_KEYS[kind] + (("hinge", "axis") if kind == "piston" else ())
+        extra = [
+            key
+            for keys in _PADDLE_KEYS.values()
+            for key in keys
+            if key not in allowed and getattr(self, key) is not None
+        ]
+        if extra:
+            names = list(dict.fromkeys(extra))
+            raise ValueError(
+                f"{', '.join(names)} {'is' if len(names) == 1 else 'are'} not for kind: {kind}"
+                f" (its keys: depth, direction, start, stop, {', '.join(_PADDLE_KEYS[kind])})"
+            )
+        if kind in ("piston", "flap"):
+            missing = [key for key in ("height", "period") if getattr(self, key) is None]
+            if missing:
+                raise ValueError(f"kind: {kind} needs {' and '.join(missing)}")
+            mechanism = kind
+        elif kind == "irregular":
+            self._irregular_keys()
+            mechanism = self.paddle
+        else:
+            if self.height is None:
+                raise ValueError("kind: solitary needs height: the crest's height [m]")
+            if self.height >= 0.78 * self.depth:
+                raise ValueError(
+                    f"a solitary wave of height {self.height:g} m in depth {self.depth:g} m"
+                    " breaks: height must be below 0.78 depth (McCowan's limit)"
+                )
+            return self
+        if mechanism == "flap" and self.hinge is None:
             raise ValueError("a flap needs hinge: a point on its hinge line at the bed")
-        if self.kind == "piston" and (self.hinge is not None or self.axis is not None):
-            raise ValueError("hinge and axis are for a flap only (kind: flap)")
+        if mechanism == "piston" and (self.hinge is not None or self.axis is not None):
+            raise ValueError("hinge and axis are for a flap only (kind: flap, or paddle: flap)")
         if self.ramp is None:
-            self.ramp = 2.0 * self.period
+            self.ramp = 2.0 * (self.period if kind != "irregular" else self.peak_period)
         return self
+
+    def _irregular_keys(self) -> None:
+        """Check the keys of ``kind: irregular`` and fill in their defaults."""
+        if self.peak_period is None:
+            raise ValueError("kind: irregular needs peak_period [s]")
+        if self.focus is None and self.significant_height is None:
+            raise ValueError(
+                "kind: irregular needs significant_height [m] (a random sea) or focus:"
+                " {time, position, crest} (a focused group)"
+            )
+        if self.focus is not None:
+            wrong = [k for k in ("significant_height", "seed") if getattr(self, k) is not None]
+            if wrong:
+                raise ValueError(
+                    f"{' and '.join(wrong)}: not for a focused group, which has no random"
+                    " phases and is scaled by focus.crest (the linear crest at the focus)"
+                )
+            if self.focus.time <= (self.start or 0.0):
+                raise ValueError(
+                    f"focus.time ({self.focus.time:g} s) must be after the motion's start"
+                    f" ({self.start or 0.0:g} s)"
+                )
+        else:
+            self.seed = 1 if self.seed is None else self.seed
+        if self.band is not None and (len(self.band) != 2 or self.band[0] >= self.band[1]):
+            raise ValueError(
+                f"band: two numbers, lowest below highest, in peak frequencies (got {self.band})"
+            )
+        self.spectrum = self.spectrum or "jonswap"
+        self.gamma = 3.3 if self.gamma is None else self.gamma
+        self.components = self.components or 100
+        self.band = self.band or [0.5, 3.0]
+        self.paddle = self.paddle or "piston"
 
 
 Motion = Annotated[
@@ -472,6 +628,29 @@ class HeldRegion(CaseModel):
     )
 
 
+RIGID_CONSTRAINTS = ("x", "y", "z", "rotation", "rotation_x", "rotation_y", "rotation_z")
+
+
+class RigidConstraints(CaseModel):
+    """Degrees of freedom of a rigid body held fixed (world axes)."""
+
+    fixed: list[Literal["x", "y", "z", "rotation", "rotation_x", "rotation_y", "rotation_z"]] = (
+        Field(
+            default_factory=list,
+            description="held degrees of freedom: translations x, y, z; rotation (all),"
+            " or in 3D rotation_x, rotation_y, rotation_z (hold two of them, or all: the"
+            " body then turns about the third axis only, or not at all)",
+        )
+    )
+
+    @field_validator("fixed")
+    @classmethod
+    def _distinct(cls, value: list[str]) -> list[str]:
+        if len(set(value)) != len(value):
+            raise ValueError("fixed lists a degree of freedom twice")
+        return value
+
+
 class Body(CaseModel):
     """A body: fluid or solid particles filling a shape, or a wall on its surface."""
 
@@ -510,8 +689,8 @@ class Body(CaseModel):
     )
     friction: NonNegativeFloat | None = Field(
         default=None,
-        description="solid bodies: Coulomb friction coefficient of contact with walls and"
-        " other solids [-]; default 0 (free slip)",
+        description="solid and rigid bodies: Coulomb friction coefficient of contact with"
+        " walls and other bodies [-]; default 0 (free slip)",
     )
     bonded_to: Name | None = Field(
         default=None,
@@ -519,6 +698,27 @@ class Body(CaseModel):
         " foundation, a layered plate): the two are one piece, carrying tension and shear"
         " across the interface, each with its own material; default none (solid bodies"
         " touch and bounce without welding)",
+    )
+    density: PositiveFloat | None = Field(
+        default=None,
+        description="rigid bodies: density [kg/m^3]; the mass, centre of mass and inertia"
+        " follow from the shape (2D: per metre of depth)",
+    )
+    mass: PositiveFloat | None = Field(
+        default=None,
+        description="rigid bodies: mass [kg] (2D: kg per metre of depth), instead of a"
+        " density; centre of mass and inertia from the shape unless given",
+    )
+    center_of_mass: Vector | None = Field(
+        default=None, description="rigid bodies with a mass: centre of mass [m] at t = 0"
+    )
+    inertia: list[Vector] | FiniteFloat | None = Field(
+        default=None,
+        description="rigid bodies with a mass: inertia about the centre of mass at t = 0"
+        " [kg m^2]: a 3x3 tensor in 3D, I_zz in 2D (kg m^2 per metre)",
+    )
+    constraints: RigidConstraints | None = Field(
+        default=None, description="rigid bodies: degrees of freedom held fixed"
     )
     thermal: WallThermal | None = Field(
         default=None,
@@ -535,7 +735,17 @@ class Body(CaseModel):
             raise ValueError(f"thermal is only allowed on wall bodies (this one is a {role} body)")
         return value
 
-    @field_validator("held", "friction", "bonded_to")
+    @field_validator("friction")
+    @classmethod
+    def _contact_only(cls, value: Any, info: ValidationInfo) -> Any:
+        role = info.data.get("role")
+        if value is not None and role is not None and role not in ("solid", "rigid"):
+            raise ValueError(
+                f"friction is only allowed on solid and rigid bodies (this one is a {role} body)"
+            )
+        return value
+
+    @field_validator("held", "bonded_to")
     @classmethod
     def _solid_only(cls, value: Any, info: ValidationInfo) -> Any:
         role = info.data.get("role")
@@ -544,6 +754,46 @@ class Body(CaseModel):
                 f"{info.field_name} is only allowed on solid bodies (this one is a {role} body)"
             )
         return value
+
+    @field_validator("density", "mass", "center_of_mass", "inertia", "constraints")
+    @classmethod
+    def _rigid_only(cls, value: Any, info: ValidationInfo) -> Any:
+        role = info.data.get("role")
+        if value is not None and role is not None and role != "rigid":
+            raise ValueError(
+                f"{info.field_name} is only allowed on rigid bodies (this one is a {role} body)"
+            )
+        return value
+
+    @model_validator(mode="after")
+    def _rigid_rules(self) -> Body:
+        if self.role != "rigid":
+            return self
+        if "fluid_side" not in self.model_fields_set:
+            # a rigid body floats in the fluid: the fluid is around it
+            self.fluid_side = "outside"
+        if self.motion is not None:
+            given = [
+                k
+                for k in ("density", "mass", "center_of_mass", "inertia", "constraints")
+                if getattr(self, k) is not None
+            ]
+            if given:
+                raise ValueError(
+                    f"a rigid body with a motion follows it: {', '.join(given)} would not be"
+                    " used (leave the motion out for a free body)"
+                )
+            return self
+        if (self.density is None) == (self.mass is None):
+            raise ValueError(
+                "a free rigid body needs its density or its mass (one of them; given:"
+                f" {'both' if self.density is not None else 'neither'})"
+            )
+        if self.mass is None and (self.center_of_mass is not None or self.inertia is not None):
+            raise ValueError(
+                "center_of_mass and inertia go with mass; with a density they follow from the shape"
+            )
+        return self
 
     @model_validator(mode="after")
     def _role_rules(self) -> Body:
@@ -824,6 +1074,13 @@ class BodyProbe(_ProbeBase):
     body: Name = Field(description="name of the body")
 
 
+class MooringProbe(_ProbeBase):
+    """The tension [N] of a mooring line at its fairlead and at its anchor."""
+
+    type: Literal["mooring"] = Field(default="mooring", description="probe: mooring")
+    mooring: Name = Field(description="name of the mooring line")
+
+
 class TotalsProbe(_ProbeBase):
     """Mass, kinetic energy and particle count (of one material or all), and the mass
     that has entered through inlets and left through outlets so far (with damage also
@@ -834,11 +1091,43 @@ class TotalsProbe(_ProbeBase):
 
 
 Probe = Annotated[
-    Union[PointProbe, GaugeProbe, ExtentProbe, BodyProbe, TotalsProbe],  # noqa: UP007
+    Union[PointProbe, GaugeProbe, ExtentProbe, BodyProbe, MooringProbe, TotalsProbe],  # noqa: UP007
     Field(discriminator="type"),
 ]
 
 # ---------------------------------------------------------------------------- waves
+
+
+class WaveZone(CaseModel):
+    """A wave forcing zone (the seed's force attractor): the fluid velocity inside
+    ``region`` is relaxed toward that of a target linear wave after every step, most
+    strongly in the zone's middle (physics/wave_forcing.py); the wave maker of a
+    periodic domain."""
+
+    name: Name = Field(description="unique wave-zone name")
+    type: Literal["forcing"] = Field(
+        default="forcing", description="forcing: relax toward a linear (Airy) wave"
+    )
+    region: Shape = Field(description="the zone: fluid particles inside it are forced")
+    height: PositiveFloat = Field(description="target wave height H, crest to trough [m]")
+    period: PositiveFloat = Field(description="wave period T [s]")
+    depth: PositiveFloat = Field(description="still-water depth h [m]")
+    direction: Vector = Field(description="direction the waves travel, horizontal [-]")
+    ramp: NonNegativeFloat | None = Field(
+        default=None,
+        description="time over which the wave rises smoothly from 0, (1 - cos(pi t /"
+        " ramp)) / 2 [s]; default two periods",
+    )
+    strength: PositiveFloat = Field(
+        default=10.0,
+        description="beta, the relaxation rate in the zone's middle [1/s]; it fades as"
+        " sin^2 to 0 at the zone's two ends along the direction; default 10",
+    )
+    surface: FiniteFloat | None = Field(
+        default=None,
+        description="height of the still-water level [m]; default the fluid's surface in"
+        " the zone at t = 0",
+    )
 
 
 class DampingZone(CaseModel):
@@ -962,6 +1251,15 @@ class Case(CaseModel):
     damping_zones: list[DampingZone] = Field(
         default_factory=list,
         description="numerical beaches: regions where the fluid velocity is relaxed to zero",
+    )
+    wave_zones: list[WaveZone] = Field(
+        default_factory=list,
+        description="wave forcing zones (force attractors): regions where the fluid is"
+        " driven toward a target linear wave",
+    )
+    moorings: list[Mooring] = Field(
+        default_factory=list,
+        description="mooring lines from fixed anchors to fairleads on free rigid bodies",
     )
 
     _source: Path | None = PrivateAttr(default=None)
@@ -1105,11 +1403,15 @@ class Case(CaseModel):
                 if kind == "inlet" and isinstance(patch.velocity, list):
                     _vector(errors, loc + ("velocity",), patch.velocity, dim)
 
-        if not any(b.role in FILLED_ROLES for b in self.bodies) and not self.inlets:
+        moving = any(b.role in FILLED_ROLES for b in self.bodies) or any(
+            b.role == "rigid" and b.motion is None for b in self.bodies
+        )
+        if not moving and not self.inlets:
             errors.append(
                 (
                     ("bodies",),
-                    "no fluid or solid: give a body with role fluid or solid, or an inlet",
+                    "nothing moves: give a body with role fluid or solid, a free rigid body"
+                    " or an inlet",
                 )
             )
 
@@ -1140,6 +1442,17 @@ class Case(CaseModel):
                             f" (defined: {', '.join(body_names)})",
                         )
                     )
+            elif isinstance(probe, MooringProbe):
+                names = [m.name for m in self.moorings]
+                if probe.mooring not in names:
+                    errors.append(
+                        (
+                            loc + ("mooring",),
+                            f"no mooring named {probe.mooring!r}"
+                            f"{did_you_mean(probe.mooring, names)}"
+                            f" (defined: {', '.join(names) or 'none'})",
+                        )
+                    )
             elif isinstance(probe, TotalsProbe):
                 material_ref(loc + ("material",), probe.material)
 
@@ -1155,11 +1468,24 @@ class Case(CaseModel):
             if not any(zone.direction):
                 errors.append((loc + ("direction",), "direction must not be the zero vector"))
 
+        # wave zones: unique names, shapes of the case's dimension, a direction
+        seen = set()
+        for i, zone in enumerate(self.wave_zones):
+            loc = ("wave_zones", i)
+            if zone.name in seen:
+                errors.append((loc + ("name",), f"duplicate wave-zone name {zone.name!r}"))
+            seen.add(zone.name)
+            _shape_checks(zone.region, loc + ("region",), dim, errors)
+            _vector(errors, loc + ("direction",), zone.direction, dim)
+            if not any(zone.direction):
+                errors.append((loc + ("direction",), "direction must not be the zero vector"))
+
         if self.output.directory is None:
             self.output.directory = f"runs/{self.name}"
 
         errors.extend(heat_checks(self))
         errors.extend(solid_checks(self))
+        errors.extend(mooring_checks(self))
         if errors:
             raise PydanticCustomError(
                 "case_check", "{message}", {"message": errors[0][1], "errors": errors}

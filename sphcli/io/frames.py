@@ -15,6 +15,9 @@ tensor; 2D tensors are padded with zeros, so a plane-strain stress shows no zz p
 as VTK field data ``TIME`` (ParaView shows it as the time of a lone file). The state's
 counters (particles that left the domain, inflow and outflow) are field data too, one
 value each, named ``counter:<name>``; ``read_frame`` returns them as ``_counters``.
+The rigid bodies' state rows (physics/rigid.py) and the moorings' tensions are field
+data ``RIGID_BODIES`` and ``MOORING_TENSIONS``, returned as ``_rigid`` (``{"state":
+rows, "tensions": rows}``).
 
 The VTU is written by a small writer of our own (inline base64 binary, no
 compression) because meshio's VTU writer drops field data, so ``TIME`` would be lost;
@@ -108,6 +111,9 @@ def _data_array(name: str, data: np.ndarray) -> list[bytes]:
 
 
 COUNTER_PREFIX = "counter:"
+#: field data of the rigid bodies' state rows (physics/rigid.py) and of the moorings'
+#: tensions (physics/mooring.py), by their keys in ``state.extra``
+BODY_FIELD_DATA = {"RIGID_BODIES": "rigid", "MOORING_TENSIONS": "mooring_tensions"}
 
 
 def write_vtu(
@@ -116,9 +122,11 @@ def write_vtu(
     point_data: Mapping[str, np.ndarray] | Iterable[tuple[str, np.ndarray]],
     time: float,
     counters: dict | None = None,
+    field_arrays: Mapping[str, np.ndarray] | None = None,
 ) -> None:
-    """Write vertex points with point data, and ``TIME`` and the ``counters`` (as
-    ``counter:<name>``, float64) as field data, as a binary VTU.
+    """Write vertex points with point data, and ``TIME``, the ``counters`` (as
+    ``counter:<name>``, float64) and ``field_arrays`` (by name, float64: the rigid
+    bodies' state rows and the moorings' tensions) as field data, as a binary VTU.
 
     Each array is encoded and written before the next is taken, so with ``point_data``
     an iterator that builds its arrays one by one (``FrameWriter.frame_fields``) a
@@ -136,6 +144,8 @@ def write_vtu(
         f.writelines(_data_array("TIME", np.array([time], dtype=np.float64)))
         for key, value in (counters or {}).items():
             f.writelines(_data_array(COUNTER_PREFIX + key, np.array([value], dtype=np.float64)))
+        for key, value in (field_arrays or {}).items():
+            f.writelines(_data_array(key, np.ascontiguousarray(value, dtype=np.float64)))
         f.write(f'</FieldData>\n<Piece NumberOfPoints="{n}" NumberOfCells="{n}">\n'.encode())
         f.write(b"<PointData>\n")
         items = point_data.items() if isinstance(point_data, Mapping) else point_data
@@ -299,7 +309,14 @@ class FrameWriter:
         path = self.frames_dir / filename
         tmp = path.with_name(filename + ".tmp")
         fields = self.frame_fields(state)
-        write_vtu(tmp, self.frame_points(state), fields, float(state.time), state.counters)
+        write_vtu(
+            tmp,
+            self.frame_points(state),
+            fields,
+            float(state.time),
+            state.counters,
+            {k: state.extra[e] for k, e in BODY_FIELD_DATA.items() if e in state.extra},
+        )
         os.replace(tmp, path)
         self.entries.append((float(state.time), f"frames/{filename}"))
         _write_pvd(self.pvd_path, self.entries)
@@ -349,4 +366,13 @@ def read_frame(path: str | os.PathLike) -> tuple[float, dict[str, np.ndarray]]:
     }
     if counters:
         arrays["_counters"] = counters
+    bodies = {
+        ("state" if key == "RIGID_BODIES" else "tensions"): np.atleast_2d(
+            np.asarray(mesh.field_data[key], dtype=float)
+        )
+        for key in BODY_FIELD_DATA
+        if key in mesh.field_data
+    }
+    if bodies:
+        arrays["_rigid"] = bodies
     return time, arrays

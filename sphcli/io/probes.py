@@ -39,7 +39,14 @@ Probe types (CASE_FORMAT.md), columns after ``time``:
   ``force``), then the angular velocity w [rad/s] of the rigid motion that fits the
   particles' velocities best: I w = sum_k r_k x (v_k - v_mean), r_k = x_k - c,
   I = sum_k (|r_k|^2 1 - r_k r_k^T) (in 2D w = sum_k r_k x (v_k - v_mean) / sum |r_k|^2;
-  least squares where I is singular, e.g. a straight row of particles).
+  least squares where I is singular, e.g. a straight row of particles). For a free
+  rigid body (physics/rigid.py) the position is its centre of mass, the velocity that
+  of the centre, the angular velocity the body's own and the torque about the centre,
+  then its orientation: the quaternion ``q_w, q_x, q_y, q_z`` and ``roll, pitch, yaw``
+  [rad] (R = Rz(yaw) Ry(pitch) Rx(roll)), in 2D the ``angle`` about z, read from the
+  rigid state of the snapshot (frames carry it as field data).
+- ``mooring``: ``fairlead_tension`` and ``anchor_tension`` [N] of a mooring line
+  (physics/mooring.py), after the last step.
 
 A snapshot without ``mass`` or ``rho`` (a frame written without them) falls back to
 V_b = spacing^d, which is exact only on the initial lattice. A snapshot of the live
@@ -61,6 +68,8 @@ from scipy.spatial import cKDTree
 from sphcli.io.frames import FIELD_ARRAYS, kind_names, list_frames, read_frame
 from sphcli.physics.damage import damaged_fraction
 from sphcli.physics.kernels import kernel_values, support_radius
+from sphcli.physics.mooring import MOORING_TENSIONS
+from sphcli.physics.rigid import OMEGA, POSITION, QUATERNION, VELOCITY, roll_pitch_yaw
 from sphcli.physics.solid import elastic_energy
 
 Snapshot = Mapping[str, Mapping[str, np.ndarray]]
@@ -96,6 +105,10 @@ class ProbeContext:
     #: material ids of the solid materials with damage (the totals probe adds
     #: damaged_fraction when there is one)
     damaged_material_ids: frozenset = frozenset()
+    #: body id -> row in the rigid bodies' state, for the free rigid bodies
+    rigid_rows: dict[int, int] = field(default_factory=dict)
+    #: mooring name -> its row in the moorings' tensions
+    mooring_rows: dict[str, int] = field(default_factory=dict)
 
 
 #: the particle sets of matter (fluid and solid particles, not walls)
@@ -106,12 +119,19 @@ MATTER_SETS = ("fluid", "solid")
 
 
 COUNTERS = "_counters"
+#: reserved snapshot entry of the rigid bodies' state rows (physics/rigid.py)
+RIGID = "_rigid"
 
 
 def snapshot_from_state(state) -> dict[str, dict[str, np.ndarray]]:
-    """A snapshot viewing the state's arrays (no copies), with its counters."""
+    """A snapshot viewing the state's arrays (no copies), with its counters and the
+    rigid bodies' state."""
     snap = {name: pset.arrays for name, pset in state.sets.items()}
     snap[COUNTERS] = {k: np.asarray(v) for k, v in state.counters.items()}
+    if "rigid" in state.extra:
+        snap[RIGID] = {"state": state.extra["rigid"]}
+        if MOORING_TENSIONS in state.extra:
+            snap[RIGID]["tensions"] = state.extra[MOORING_TENSIONS]
     return snap
 
 
@@ -125,13 +145,15 @@ def snapshot_from_frame(arrays: Mapping[str, np.ndarray], dim: int) -> dict[str,
     out: dict[str, dict[str, np.ndarray]] = {}
     if "_counters" in arrays:
         out[COUNTERS] = {k: np.asarray(v) for k, v in arrays["_counters"].items()}
+    if RIGID in arrays:
+        out[RIGID] = arrays[RIGID]
     for k, set_name in names.items():
         sel = kind == k
         if not sel.any() and set_name not in ("fluid", "wall"):
             continue
         d = {}
         for key, arr in arrays.items():
-            if key in ("kind", "_counters"):
+            if key in ("kind", COUNTERS, RIGID):
                 continue
             arr = np.asarray(arr)[sel]
             if arr.ndim == 2 and arr.shape[1] == 3:
@@ -177,13 +199,17 @@ def probe_columns(probe, ctx: ProbeContext) -> list[str]:
         solid = ["elastic_energy", *_vec_columns("momentum", ctx.dim)] if ctx.solid else []
         solid += ["damaged_fraction"] if ctx.damaged_material_ids else []
         return ["mass", "kinetic_energy", "particles", "inflow", "outflow", *heat, *solid]
+    if t == "mooring":
+        return ["fairlead_tension", "anchor_tension"]
     if t == "body":
         cols = _vec_columns("position", ctx.dim) + _vec_columns("velocity", ctx.dim)
         cols += _vec_columns("force", ctx.dim)
         cols += _vec_columns("torque", 3) if ctx.dim == 3 else ["torque"]
-        return cols + (
-            _vec_columns("angular_velocity", 3) if ctx.dim == 3 else ["angular_velocity"]
-        )
+        cols += _vec_columns("angular_velocity", 3) if ctx.dim == 3 else ["angular_velocity"]
+        if ctx.body_ids[probe.body] in ctx.rigid_rows:
+            cols += ["q_w", "q_x", "q_y", "q_z"]
+            cols += ["roll", "pitch", "yaw"] if ctx.dim == 3 else ["angle"]
+        return cols
     raise ValueError(f"probe {probe.name!r}: unknown type {t!r}")
 
 
@@ -420,6 +446,8 @@ def _body(probe, snapshot, ctx, cache) -> list[float]:
     dim = ctx.dim
     ntorque = 3 if dim == 3 else 1
     bid = ctx.body_ids[probe.body]
+    rigid_row = ctx.rigid_rows.get(bid)
+    nangles = 0 if rigid_row is None else (7 if dim == 3 else 5)
     xs, vs, fs = [], [], []
     has_force = True
     for arrays in snapshot.values():
@@ -435,16 +463,20 @@ def _body(probe, snapshot, ctx, cache) -> list[float]:
         else:
             has_force = False
     if not xs:
-        return [math.nan] * (3 * dim + 2 * ntorque)
+        return [math.nan] * (3 * dim + 2 * ntorque + nangles)
     x = np.concatenate(xs)
-    c = x.mean(axis=0)
     vk = np.concatenate(vs)
-    v = vk.mean(axis=0)
-    omega = _angular_velocity(x - c, vk - v)
+    if rigid_row is None:
+        c = x.mean(axis=0)
+        v = vk.mean(axis=0)
+        omega = _angular_velocity(x - c, vk - v)
+        arm = x - c
+        orientation = []
+    else:
+        c, v, omega, arm, orientation = _rigid_pose(snapshot, rigid_row, x, dim)
     if has_force:
         f = np.concatenate(fs)
         force = f.sum(axis=0)
-        arm = x - c
         if dim == 3:
             torque = np.cross(arm, f).sum(axis=0)
         else:
@@ -452,7 +484,41 @@ def _body(probe, snapshot, ctx, cache) -> list[float]:
     else:
         force = np.full(dim, np.nan)
         torque = np.full(ntorque, np.nan)
-    return [float(a) for a in (*c, *v, *force, *torque, *omega)]
+    return [float(a) for a in (*c, *v, *force, *torque, *omega, *orientation)]
+
+
+def _rigid_pose(snapshot: Snapshot, row: int, x: np.ndarray, dim: int):
+    """(centre of mass, its velocity, angular velocity, particle arms about the centre,
+    quaternion and angles) of a free rigid body from the snapshot's rigid state (NaN
+    where the snapshot has none, e.g. a frame written before rigid bodies)."""
+    nan = math.nan
+    state = snapshot.get(RIGID, {}).get("state")
+    if state is None or len(state) <= row:
+        arm = x - x.mean(axis=0)
+        return (
+            [nan] * dim,
+            [nan] * dim,
+            [nan] * (3 if dim == 3 else 1),
+            arm,
+            [nan] * (7 if dim == 3 else 5),
+        )
+    r = state[row]
+    q = r[QUATERNION]
+    c = r[POSITION][:dim]
+    omega = r[OMEGA]
+    rpy = roll_pitch_yaw(q)
+    arm = x - c
+    if dim == 2:
+        return c, r[VELOCITY][:2], [omega[2]], arm, [*q, rpy[2]]
+    return c, r[VELOCITY], omega, arm, [*q, *rpy]
+
+
+def _mooring(probe, snapshot, ctx, cache) -> list[float]:
+    tensions = snapshot.get(RIGID, {}).get("tensions")
+    row = ctx.mooring_rows[probe.mooring]
+    if tensions is None or len(tensions) <= row:
+        return [math.nan, math.nan]
+    return [float(tensions[row, 0]), float(tensions[row, 1])]
 
 
 def _angular_velocity(r: np.ndarray, u: np.ndarray) -> np.ndarray:
@@ -474,6 +540,7 @@ _EVALUATORS = {
     "extent": _extent,
     "totals": _totals,
     "body": _body,
+    "mooring": _mooring,
 }
 
 

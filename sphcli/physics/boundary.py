@@ -101,6 +101,24 @@ def weighted_wall_force(w, dist, r0, force_d):
 
 
 @njit(cache=True, inline="always")
+def coulomb_friction(ux, uy, uz, nx, ny, nz, an, mu, dt):
+    """The Coulomb friction acceleration (tx, ty, tz) of a particle sliding at the
+    velocity u relative to a wall whose contact pushes it with |a_n| = ``an`` along
+    the unit normal n: a_t = -min(mu |a_n|, |u_t| / dt) u_t / |u_t|, u_t = u - (u . n) n
+    (the cap stops a sliding particle within one step, and never reverses it). Shared by
+    the solids' and the rigid bodies' wall contact."""
+    un = ux * nx + uy * ny + uz * nz
+    tx = ux - un * nx
+    ty = uy - un * ny
+    tz = uz - un * nz
+    ut = np.sqrt(tx * tx + ty * ty + tz * tz)
+    if ut <= 0.0 or mu <= 0.0 or an <= 0.0:
+        return 0.0, 0.0, 0.0
+    at = min(mu * an, ut / dt)
+    return -at * tx / ut, -at * ty / ut, -at * tz / ut
+
+
+@njit(cache=True, inline="always")
 def fluid_wall_pair(
     dynamic,
     no_slip,

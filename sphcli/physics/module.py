@@ -9,7 +9,13 @@ only through this interface; it orders the stages, and nothing else:
     rates(sim, t)          pair passes per relation (fluid-fluid, fluid-wall, ...):
                            each adds into its declared rate arrays (gather only);
                            the module listed first overwrites the shared rates
+    predict(sim, dt)       bodies with their own state (rigid bodies): advance it to
+                           where the integrator evaluates the rates, and place their
+                           particles there (before the rate evaluation of a step)
+    correct(sim, dt)       ... and complete the step with the rates evaluated there
     finish(sim)            after the integrator: floors, shifting, frozen particles
+    store(sim)             state kept outside the state's arrays (a coupled solver's)
+                           into ``state.extra``, before a checkpoint or a copy of it
     dt_limit(sim)          the largest stable step of this physics without the CFL
                            factor [s] (inf when it sets none); the loop takes
                            dt = cfl * min over modules, capped by time.dt_max
@@ -51,6 +57,9 @@ class PhysicsModule:
 
     #: the name of the module; also its timer in ``Simulation.timers``
     name = "module"
+    #: True for a module that moves wall particles (the loop then re-bins the walls
+    #: every step)
+    moves_walls = False
 
     def fields(self) -> dict[str, tuple[FieldSpec, ...]]:
         """Fields this module needs, by particle-set name (allocated by the loop)."""
@@ -70,6 +79,15 @@ class PhysicsModule:
 
     def rates(self, sim, time: float) -> None:
         """Pair passes at ``time``: add into this module's rate arrays."""
+
+    def predict(self, sim, dt: float) -> None:
+        """Advance this module's own state to where the step's rates are evaluated."""
+
+    def correct(self, sim, dt: float) -> None:
+        """Complete the step of this module's own state with the rates just evaluated."""
+
+    def store(self, sim) -> None:
+        """Put state this module keeps elsewhere into ``sim.state.extra``."""
 
     def finish(self, sim) -> None:
         """Per-particle updates after the integrator has advanced a step."""

@@ -107,7 +107,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit, prange
 
-from sphcli.physics.boundary import wall_side, weighted_wall_force
+from sphcli.physics.boundary import coulomb_friction, wall_side, weighted_wall_force
 from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import FieldSpec, PhysicsModule
 from sphcli.physics.pairs import cell_coords, neighbour_row
@@ -732,22 +732,20 @@ def solid_wall_contact(axes, solid, wall, cells, grid, kern, consts, out):
         caz = anz
         mu = friction[body[i]]
         if mu > 0.0 and an > 0.0:
-            nx = anx / an
-            ny = any_ / an
-            nz_ = anz / an
-            ux = vs[i, 0] - wvx / wsum
-            uy = vs[i, 1] - wvy / wsum
-            uz = (vs[i, 2] - wvz / wsum) if three else 0.0
-            un = ux * nx + uy * ny + uz * nz_
-            tx = ux - un * nx
-            ty = uy - un * ny
-            tz = uz - un * nz_
-            ut = math.sqrt(tx * tx + ty * ty + tz * tz)
-            if ut > 0.0:
-                at = min(mu * an, ut / dt)
-                cax -= at * tx / ut
-                cay -= at * ty / ut
-                caz -= at * tz / ut
+            tx, ty, tz = coulomb_friction(
+                vs[i, 0] - wvx / wsum,
+                vs[i, 1] - wvy / wsum,
+                (vs[i, 2] - wvz / wsum) if three else 0.0,
+                anx / an,
+                any_ / an,
+                anz / an,
+                an,
+                mu,
+                dt,
+            )
+            cax += tx
+            cay += ty
+            caz += tz
         contact_acc[i, 0] = cax
         contact_acc[i, 1] = cay
         acc[i, 0] += cax

@@ -49,8 +49,9 @@ class WallMotion:
     ``axis`` through ``center``), ``table`` (``times`` [s] from ``start``,
     ``positions`` [m], ``angles`` [degrees] or None), ``ground`` (``signals[0]``: a
     `sphcli.solver.motion.GroundMotion`, an acceleration table integrated twice) or
-    ``wave_paddle`` (``signals[0]``: a `sphcli.solver.motion.WavePaddle`; a piston
-    moves along the unit ``vector``, a flap turns about the unit ``axis`` through
+    ``wave_paddle`` (``signals[0]``: a `sphcli.solver.motion.WavePaddle`,
+    ``IrregularPaddle`` or ``SolitaryPaddle``, whose ``kind`` says how it moves: a
+    piston along the unit ``vector``, a flap about the unit ``axis`` through
     ``center``, a point of its hinge line). Other ``signals`` are
     `sphcli.solver.motion.TimeSignal`. Active between ``start`` and ``stop`` (held
     before and after).

@@ -19,6 +19,9 @@ tau = t' - start:
     wave_paddle  piston: x = x0 + X(tau) e,   v = X'(tau) e
                  flap:   x = c + R(theta) (x0 - c),   v = theta' a x (x - c)
                          tan theta = X(tau) / d
+                 (X of a regular, an irregular or focused, or a solitary paddle;
+                 an irregular one moves as a piston or a flap, a solitary one as a
+                 piston)
 
 (v = 0 outside [start, stop)). Rotation, table and flap motion turn the wall normals
 too.
@@ -83,6 +86,71 @@ X along the wave direction e. A flap turns about its hinge line (through the hin
 point c, along a = up x e, so that a positive angle moves its top along e) by the
 angle theta whose displacement at the still-water surface, d = h above the hinge, is
 X: theta = atan(X / d), theta' = d X' / (d^2 + X^2).
+
+Irregular waves (``kind: irregular``; Hasselmann et al., "Measurements of wind-wave
+growth and swell decay during the Joint North Sea Wave Project (JONSWAP)", Dtsch.
+Hydrogr. Z. A8 (1973) 12; in the form of DNV-RP-C205 (2010) section 3.5.5): the
+JONSWAP spectrum of significant height H_s [m], peak frequency f_p = 1 / T_p [Hz] and
+peak enhancement gamma (default 3.3; gamma = 1 is Pierson-Moskowitz), u = f / f_p,
+
+    S(f) = C(gamma) (5/16) H_s^2 T_p u^-5 exp(-(5/4) u^-4) gamma^r     [m^2 s]
+    r    = exp(-(u - 1)^2 / (2 sigma^2)),  sigma = 0.07 (u <= 1), 0.09 (u > 1)
+
+(``jonswap``) with C(gamma) = 1 / int_0^inf 5 u^-5 exp(-(5/4) u^-4) gamma^r du
+computed by quadrature (``jonswap_norm``; DNV's fit is 1 - 0.287 ln gamma), so that
+the whole spectrum has H_m0 = 4 sqrt(m0) = H_s, m0 = int S df. It is cut to N
+(``components``, default 100) bands of equal width df = (b - a) f_p / N between
+a f_p and b f_p (``band``, default [0.5, 3]: below 0.5 f_p it holds ~1e-9 of m0, above
+3 f_p ~1 %, so the sea made has H_m0 ~0.5 % under H_s), f_i at the middle of band i,
+with amplitudes a_i = sqrt(2 S(f_i) df) and phases phi_i uniform in [0, 2 pi) from
+numpy's ``default_rng(seed)`` (deterministic amplitudes, random phases). The linear
+sea far from the paddle and its paddle motion are
+
+    eta(x, t) = sum_i a_i cos(k_i x - omega_i t + phi_i)
+    X(tau)    = r(tau) sum_i (a_i / R_i) sin(omega_i tau - phi_i)
+
+with omega_i = 2 pi f_i, k_i from the dispersion relation and R_i = (H / S)(k_i h) of
+the paddle, piston or flap (``paddle``): each component's paddle amplitude is its wave
+amplitude over Biesel's ratio (a height over a stroke is an amplitude over an
+amplitude); a displacement sin(omega tau) makes a far wave cos(kx - omega t), in
+phase with the paddle's velocity. r is the ramp above (default two peak periods).
+100 components: the signal repeats after 1 / df = 0.4 N T_p = 40 T_p, longer than an
+SPH flume runs, and costs 100 sines a step; m0 is the midpoint rule's, whose error
+(O(df^2)) is far below the cut-off's.
+
+A focused group (``focus``: crests meeting at distance x_f from the paddle at time t_f;
+Baldock, Swan & Taylor, "A laboratory study of nonlinear surface waves on water",
+Phil. Trans. R. Soc. Lond. A 354 (1996) 649; Ning, Zang, Liu, Eatock Taylor, Teng &
+Taylor, "Free-surface evolution and wave kinematics for nonlinear uni-directional
+focused wave groups", Ocean Eng. 36 (2009) 1226) takes the spectrum's shape for its
+amplitudes and no random phases:
+
+    a_i   = A S(f_i) / sum_j S(f_j),     phi_i = omega_i t_f - k_i x_f
+
+so every component has a crest at (x_f, t_f), where the linear elevation is
+A = sum_i a_i (``crest``), independent of N (amplitudes sqrt(2 S df) would sum to a
+crest growing as sqrt(N)); H_s then plays no part. t_f counts from the motion's start
+here (the case gives simulation time). The group leaves the paddle about
+x_f / c_g(f_p) before t_f, which should be after the ramp; it repeats every 1 / df.
+
+Solitary wave (``kind: solitary``; Goring, "Tsunamis: the propagation of long waves
+onto a shelf", Report KH-R-38, Caltech (1978), ch. 3): a piston that makes the first-
+order solitary wave eta = H sech^2(kappa (c t - x)), kappa = sqrt(3 H / (4 h^3)),
+c = sqrt(g (h + H)), moves with the depth-averaged velocity under its crest,
+dX/dt = c eta(X, t) / (h + eta(X, t)), whose exact solution is implicit:
+
+    Y(s) = (S / 2) tanh(theta),   theta = kappa (c s - Y(s)),   S = 2 H / (kappa h)
+                                                                  = sqrt(16 H h / 3)
+    X(tau)  = Y(tau - T_0) - Y(-T_0),    X'(tau) = c eta / (h + eta),  eta = H sech^2 theta
+
+(Y centred on the mid-stroke, solved by Newton's method each call: F(Y) = Y -
+(S/2) tanh(kappa (c s - Y)) rises monotonically, F' = 1 + (H / h) sech^2 theta). The
+paddle pushes once through its stroke S (total) and stops; its speed peaks at
+c H / (h + H) as the crest passes its mid-stroke at tau = T_0 = (theta_0 / kappa + S / 2)
+/ c, theta_0 = arccosh(sqrt(1000)), so that at tau = 0 the wave's elevation at the
+paddle is 1e-3 H (the offset Y(-T_0) ~ -S/2 (1 - 2.5e-4) makes X(0) = 0). No ramp.
+First-order theory: H / h up to ~0.78 (McCowan's breaking limit); the wave sheds a
+small trailing tail as it evolves towards the Euler solitary wave.
 """
 
 from __future__ import annotations
@@ -272,7 +340,33 @@ def biesel_ratio(kind: str, kh: float) -> float:
     raise ValueError(f"unknown paddle kind {kind!r} (piston or flap)")
 
 
-class WavePaddle:
+def _ramp(tau: float, ramp: float) -> tuple[float, float]:
+    """(r, r') of the ramp (1 - cos(pi tau / T_r)) / 2, 1 after T_r (module docstring)."""
+    if tau >= ramp:
+        return 1.0, 0.0
+    a = np.pi / ramp
+    return 0.5 * (1.0 - np.cos(a * tau)), 0.5 * a * np.sin(a * tau)
+
+
+class _Paddle:
+    """A wave maker's motion: ``surface(tau)`` gives (X, X'), the displacement [m] at the
+    still-water surface and its rate [m/s] at ``tau`` [s] after the motion's start;
+    ``kind`` (piston or flap) says how the wall follows it."""
+
+    kind: str
+    depth: float
+
+    def surface(self, tau: float) -> tuple[float, float]:
+        raise NotImplementedError
+
+    def angle(self, tau: float) -> tuple[float, float]:
+        """(theta, theta') of a flap [rad, rad/s]: tan theta = X / h."""
+        x, dx = self.surface(tau)
+        d = self.depth
+        return float(np.arctan2(x, d)), float(d * dx / (d * d + x * x))
+
+
+class WavePaddle(_Paddle):
     """A piston or flap wave maker for a target wave: ``height`` H [m], ``period`` T [s]
     in water of ``depth`` h [m] under gravity ``g`` (|g| [m/s^2]), ramped in over
     ``ramp`` T_r [s] (module docstring). ``k`` [1/m], ``ratio`` H / S and ``stroke`` S
@@ -292,20 +386,168 @@ class WavePaddle:
     def surface(self, tau: float) -> tuple[float, float]:
         """(X, X'): the paddle's displacement [m] at the still-water surface and its rate
         [m/s] at ``tau`` [s] after the motion's start."""
-        r, dr = 1.0, 0.0
-        if tau < self.ramp:
-            a = np.pi / self.ramp
-            r = 0.5 * (1.0 - np.cos(a * tau))
-            dr = 0.5 * a * np.sin(a * tau)
+        r, dr = _ramp(tau, self.ramp)
         s, c = np.sin(self.omega * tau), np.cos(self.omega * tau)
         half = 0.5 * self.stroke
         return float(half * r * s), float(half * (dr * s + self.omega * r * c))
 
-    def angle(self, tau: float) -> tuple[float, float]:
-        """(theta, theta') of a flap [rad, rad/s]: tan theta = X / h."""
-        x, dx = self.surface(tau)
-        d = self.depth
-        return float(np.arctan2(x, d)), float(d * dx / (d * d + x * x))
+
+#: JONSWAP spectral widths sigma below and above the peak (Hasselmann et al. 1973)
+JONSWAP_SIGMA = (0.07, 0.09)
+
+
+def _jonswap_shape(u: np.ndarray, gamma: float) -> np.ndarray:
+    """5 u^-5 exp(-(5/4) u^-4) gamma^r at u = f / f_p (unnormalised; module docstring)."""
+    u = np.asarray(u, dtype=float)
+    sigma = np.where(u <= 1.0, JONSWAP_SIGMA[0], JONSWAP_SIGMA[1])
+    r = np.exp(-0.5 * ((u - 1.0) / sigma) ** 2)
+    with np.errstate(divide="ignore", over="ignore"):
+        pm = 5.0 * u**-5 * np.exp(-1.25 * u**-4)
+    return np.where(u > 0.0, pm, 0.0) * gamma**r
+
+
+def jonswap_norm(gamma: float) -> float:
+    """C(gamma) = 1 / int_0^inf 5 u^-5 exp(-(5/4) u^-4) gamma^r du [-] (1 for gamma = 1).
+
+    The Pierson-Moskowitz part integrates to 1 exactly; the peak's excess
+    5 u^-5 exp(-(5/4) u^-4) (gamma^r - 1), below 1e-7 of it outside 0.3 < u < 3, by the
+    trapezoidal rule with du = 1e-4 (relative error ~1e-9)."""
+    if gamma < 1.0:
+        raise ValueError(f"the JONSWAP peak enhancement gamma must be >= 1 (got {gamma:g})")
+    u = np.linspace(0.3, 3.0, 27001)
+    excess = _jonswap_shape(u, gamma) - _jonswap_shape(u, 1.0)
+    return float(1.0 / (1.0 + np.trapezoid(excess, u)))
+
+
+def jonswap(
+    f: np.ndarray, significant_height: float, peak_period: float, gamma: float = 3.3
+) -> np.ndarray:
+    """The JONSWAP spectral density S(f) [m^2 s] at frequencies ``f`` [Hz] of a sea of
+    ``significant_height`` H_s = 4 sqrt(m0) [m] and ``peak_period`` T_p [s] (DNV-RP-C205
+    section 3.5.5 with the exact normalisation C(gamma); module docstring)."""
+    u = np.asarray(f, dtype=float) * peak_period
+    scale = jonswap_norm(gamma) * significant_height**2 * peak_period / 16.0
+    return scale * _jonswap_shape(u, gamma)
+
+
+class IrregularPaddle(_Paddle):
+    """A piston or flap (``kind``) making a linear JONSWAP sea, random-phased or focused
+    (module docstring): ``peak_period`` T_p [s], ``gamma``, ``components`` N between
+    ``band`` = (a, b) times f_p, in water of ``depth`` h [m] under |g| ``g`` [m/s^2],
+    ramped in over ``ramp`` [s]. Give ``significant_height`` H_s [m] and ``seed`` for a
+    random sea, or ``focus`` = (t_f [s] from the motion's start, x_f [m] from the paddle,
+    crest A [m]) for a focused group.
+
+    Arrays per component: ``frequency`` f_i [Hz], ``omega`` [rad/s], ``k`` [1/m],
+    ``amplitude`` a_i [m] (of the wave), ``phase`` phi_i [rad], ``ratio`` (H / S)_i and
+    ``paddle_amplitude`` a_i / (H / S)_i [m]; ``df`` [Hz]; ``hm0`` = 4 sqrt(sum a_i^2 / 2)
+    [m], the significant height of the sea it makes.
+    """
+
+    def __init__(
+        self,
+        kind: str,
+        peak_period: float,
+        depth: float,
+        ramp: float,
+        g: float,
+        *,
+        significant_height: float | None = None,
+        gamma: float = 3.3,
+        components: int = 100,
+        band: tuple[float, float] = (0.5, 3.0),
+        seed: int = 1,
+        focus: tuple[float, float, float] | None = None,
+    ):
+        if (significant_height is None) == (focus is None):
+            raise ValueError("give significant_height for a random sea, or focus, not both")
+        if not 0.0 < band[0] < band[1]:
+            raise ValueError(f"band must be 0 < a < b (got {band})")
+        self.kind = kind
+        self.depth = float(depth)
+        self.ramp = float(ramp)
+        fp = 1.0 / peak_period
+        self.df = (band[1] - band[0]) * fp / components
+        self.frequency = band[0] * fp + (np.arange(components) + 0.5) * self.df
+        self.omega = 2.0 * np.pi * self.frequency
+        self.k = np.array([wave_number(w, self.depth, g) for w in self.omega])
+        self.ratio = np.array([biesel_ratio(kind, k * self.depth) for k in self.k])
+        if focus is None:
+            density = jonswap(self.frequency, significant_height, peak_period, gamma)
+            self.amplitude = np.sqrt(2.0 * density * self.df)
+            self.phase = np.random.default_rng(seed).uniform(0.0, 2.0 * np.pi, components)
+        else:
+            time, position, crest = focus
+            shape = jonswap(self.frequency, 1.0, peak_period, gamma)
+            self.amplitude = crest * shape / shape.sum()
+            self.phase = self.omega * time - self.k * position
+        self.paddle_amplitude = self.amplitude / self.ratio
+        self.hm0 = float(4.0 * np.sqrt(0.5 * np.sum(self.amplitude**2)))
+
+    def elevation(self, x: float, t: float) -> float:
+        """The linear far-field elevation eta(x, t) [m] at ``x`` [m] from the paddle and
+        ``t`` [s] from the motion's start, without the ramp (module docstring)."""
+        arg = self.k * x - self.omega * t + self.phase
+        return float(np.sum(self.amplitude * np.cos(arg)))
+
+    def surface(self, tau: float) -> tuple[float, float]:
+        """(X, X'): the paddle's displacement [m] at the still-water surface and its rate
+        [m/s] at ``tau`` [s] after the motion's start."""
+        r, dr = _ramp(tau, self.ramp)
+        arg = self.omega * tau - self.phase
+        x = float(np.sum(self.paddle_amplitude * np.sin(arg)))
+        dx = float(np.sum(self.paddle_amplitude * self.omega * np.cos(arg)))
+        return r * x, dr * x + r * dx
+
+
+#: elevation at the paddle, over H, where a solitary paddle starts (module docstring)
+SOLITARY_ONSET = 1e-3
+
+
+def _sech2(theta: float) -> float:
+    """sech^2 theta without overflow: 4 e^(-2|theta|) / (1 + e^(-2|theta|))^2."""
+    e = np.exp(-2.0 * abs(theta))
+    return float(4.0 * e / (1.0 + e) ** 2)
+
+
+class SolitaryPaddle(_Paddle):
+    """Goring's (1978) piston for a solitary wave of ``height`` H [m] in ``depth`` h [m]
+    under |g| ``g`` [m/s^2] (module docstring): ``kappa`` [1/m], ``celerity`` c [m/s],
+    ``stroke`` S = sqrt(16 H h / 3) [m] (total), ``delay`` T_0 [s] (the crest passes the
+    paddle's mid-stroke). A pure function of tau: Newton's method each call."""
+
+    kind = "piston"
+
+    def __init__(self, height: float, depth: float, g: float):
+        self.height = float(height)
+        self.depth = float(depth)
+        self.kappa = float(np.sqrt(3.0 * height / (4.0 * depth**3)))
+        self.celerity = float(np.sqrt(g * (depth + height)))
+        self.stroke = float(np.sqrt(16.0 * height * depth / 3.0))
+        theta0 = float(np.arccosh(1.0 / np.sqrt(SOLITARY_ONSET)))
+        self.delay = (theta0 / self.kappa + 0.5 * self.stroke) / self.celerity
+        self._offset = 0.0
+        self._offset = self._centred(0.0)[0]
+
+    def _centred(self, tau: float) -> tuple[float, float]:
+        """(Y, theta): the root of Y = (S / 2) tanh(kappa (c s - Y)), s = tau - T_0."""
+        half, kappa = 0.5 * self.stroke, self.kappa
+        cs = self.celerity * (tau - self.delay)
+        y = half * np.tanh(kappa * cs)
+        for _ in range(100):
+            theta = kappa * (cs - y)
+            dy = (y - half * np.tanh(theta)) / (1.0 + half * kappa * _sech2(theta))
+            y -= dy
+            if abs(dy) <= 1e-15 * half:
+                break
+        return float(y), float(kappa * (cs - y))
+
+    def surface(self, tau: float) -> tuple[float, float]:
+        """(X, X'): the paddle's displacement [m] and velocity [m/s] at ``tau`` [s] after
+        the motion's start."""
+        y, theta = self._centred(tau)
+        eta = self.height * _sech2(theta)
+        return y - self._offset, self.celerity * eta / (self.depth + eta)
 
 
 def _angular_velocity(angles_deg: np.ndarray, rates_deg: np.ndarray) -> np.ndarray:

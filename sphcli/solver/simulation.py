@@ -90,7 +90,7 @@ class Simulation:
         self._build_grid()
         #: wall seconds spent per phase of the step (neighbours, each module, integrate)
         self.timers: dict[str, float] = defaultdict(float)
-        self._walls_moving = bool(config.motions)
+        self._walls_moving = bool(config.motions) or any(m.moves_walls for m in self.modules)
         #: first argument of every pair kernel (physics/pairs.py)
         self.axes = pair_axes(config.dim)
         #: integrator work arrays by name (see _scratch)
@@ -173,6 +173,12 @@ class Simulation:
             return
         self._bin(self.state.time, walls_always=True)
         self.wall_module.wall_forces(self)
+
+    def store_state(self) -> None:
+        """Every module's state held outside the state's arrays into ``state.extra``
+        (physics/module.py ``store``): call it before writing or copying the state."""
+        for module in self.modules:
+            module.store(self)
 
     def _lap(self, phase: str, since: float) -> float:
         now = _time.perf_counter()
@@ -301,6 +307,8 @@ class Simulation:
         for pset in self._moving_sets():
             integ.kick_velocity(pset["v"], pset["acc"], 0.5 * dt)
             integ.drift(pset["x"], pset["v"], dt)
+        for module in self.modules:
+            module.predict(self, dt)
         self.remove_exits()
         halves = []
         for key, y, rate in self._integrated_arrays():
@@ -315,6 +323,8 @@ class Simulation:
             integ.kick_density(y, rate, 0.5 * dt)
         for pset in self._moving_sets():
             integ.kick_velocity(pset["v"], pset["acc"], 0.5 * dt)
+        for module in self.modules:
+            module.correct(self, dt)
 
     def _step_predictor_corrector(self) -> None:
         st = self.state
@@ -330,6 +340,8 @@ class Simulation:
             integ.drift(pset["x"], v0, 0.5 * dt)
         for _, y, rate in self._integrated_arrays():
             integ.kick_density(y, rate, 0.5 * dt)
+        for module in self.modules:
+            module.predict(self, dt)
         self.evaluate_rates(st.time + 0.5 * dt)
         for pset, (x0, v0) in zip(moving, starts_xv, strict=True):
             pset["v"][:] = v0
@@ -342,6 +354,8 @@ class Simulation:
             y[:] = y0
             integ.kick_density(y, rate, 0.5 * dt)
             integ.extrapolate(y, y0)
+        for module in self.modules:
+            module.correct(self, dt)
         self.remove_exits()
         st.time += dt
 

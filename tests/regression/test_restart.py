@@ -84,6 +84,8 @@ def assert_same_state(a: Path, b: Path) -> None:
             assert xa[key].dtype == xb[key].dtype, (name, key)
             assert np.array_equal(xa[key], xb[key], equal_nan=True), (name, key)
     assert sa.extra.keys() == sb.extra.keys()
+    for key in sa.extra:
+        assert np.array_equal(np.asarray(sa.extra[key]), np.asarray(sb.extra[key])), key
 
 
 def assert_same_run(reference: Path, other: Path) -> None:

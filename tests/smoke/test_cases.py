@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 import yaml
 
-from sphcli.case import load_case
+from sphcli.case import case_from_dict, load_case
+from sphcli.case.loader import case_data
 from sphcli.setup import build_simulation
 
 
@@ -23,6 +24,20 @@ CASES = [
 ]
 #: coarser than any example case: a few hundred particles, compiled kernels reused
 COARSEN = 2.5
+
+
+def _coarsening(case) -> float:
+    """``COARSEN``, or less where a periodic axis would then hold fewer than the three
+    kernel supports a periodic cell list needs (a row of platforms 60 m apart)."""
+    factor = COARSEN
+    support = case.particles.support_radius
+    for d, periodic in enumerate(case.domain.periodic):
+        if periodic:
+            length = case.domain.max[d] - case.domain.min[d]
+            factor = min(factor, 0.99 * length / (3.0 * support))
+    return factor
+
+
 STEPS = 20
 #: steps a case fed only by inlets may take before its first layer is in
 FIRST_LAYER_STEPS = 500
@@ -41,7 +56,8 @@ def test_there_are_cases():
 def test_case_runs_a_few_steps(path):
     case = load_case(path)
     assert case.name and case.bodies
-    coarse = load_case(path, [f"particles.spacing={case.particles.spacing * COARSEN!r}"])
+    spacing = case.particles.spacing * _coarsening(case)
+    coarse = load_case(path, [f"particles.spacing={spacing!r}"])
     sim = build_simulation(coarse)
     state = sim.state
     n0 = state.particle_count()
@@ -69,3 +85,12 @@ def test_case_runs_a_few_steps(path):
             if np.issubdtype(arr.dtype, np.floating):
                 assert np.all(np.isfinite(arr)), f"{path.name}: {name}.{key} is not finite"
     assert state.dt > 0.0
+
+
+@pytest.mark.parametrize("path", CASES, ids=[p.stem for p in CASES])
+def test_resolved_case_loads_again(path):
+    """The run directory's case.yaml (the case with every default filled in) is a
+    valid case that resolves to the same thing."""
+    case = load_case(path)
+    again = case_from_dict(case_data(case), source=path, base_dir=path.parent)
+    assert case_data(again) == case_data(case)

@@ -362,6 +362,16 @@ def test_postprocess_probes_bad_probe_file(run_copy, tmp_path):
     assert_usage_error(result, "not valid YAML")
 
 
+def test_render_a_window(run_copy):
+    result = invoke(
+        "postprocess", "render", run_copy, "--times", "0.02", "--window", "0", "0.3", "0", "0.3"
+    )
+    assert_clean_exit(result, 0)
+    assert Path(result.output.split()[0]).stat().st_size > 1000
+    result = invoke("postprocess", "render", run_copy, "--window", "0.3", "0", "0", "0.3")
+    assert_usage_error(result, "needs XMIN < XMAX and YMIN < YMAX")
+
+
 def test_render_unknown_field(run_copy):
     result = invoke("postprocess", "render", run_copy, "--field", "vorticity")
     assert_usage_error(result, "no field 'vorticity'", "pressure")

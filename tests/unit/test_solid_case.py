@@ -173,7 +173,8 @@ BAD = [
         "friction_on_wall",
         SOLID_CASE,
         ["bodies[0].friction=0.2"],
-        "bodies[0].friction: friction is only allowed on solid bodies (this one is a wall body)",
+        "bodies[0].friction: friction is only allowed on solid and rigid bodies (this one is a"
+        " wall body)",
     ),
     (
         "negative_friction",

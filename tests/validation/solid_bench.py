@@ -39,6 +39,31 @@ def _first_mode(x: np.ndarray, y: np.ndarray, nu: float, length: float) -> np.nd
     return u
 
 
+def _impose_strain(sim, case, u: np.ndarray, material: str, pressure: str) -> None:
+    """Put the solid set at rest in the elastic state of the small displacement ``u``:
+    the strain from the solid pass's gradient of u (u passed as the velocity),
+    S = 2 G dev(eps), and the density whose pressure is -K tr(eps) (``pressure`` =
+    "trace": tr of the pass's gradient) or the one continuity integrates (``pressure`` =
+    "continuity": rho0 + the pass's d rho / dt for v = u, what a time-stepped run sees)."""
+    solid = sim.state.sets["solid"]
+    mat = case.materials[material]
+    _, shear = mat.moduli()
+    dim = u.shape[1]
+    solid["v"][:] = u
+    solid["deviatoric_stress"][:] = 0.0
+    solid["rho"][:] = mat.density
+    sim.evaluate_rates(0.0)
+    grad = solid["grad_v"].copy()
+    eps = 0.5 * (grad + np.transpose(grad, (0, 2, 1)))
+    trace = np.trace(eps, axis1=1, axis2=2)
+    solid["deviatoric_stress"][:] = 2.0 * shear * (eps - trace[:, None, None] / 3.0 * np.eye(dim))
+    if pressure == "trace":
+        solid["rho"][:] = mat.density * (1.0 - trace)
+    else:
+        solid["rho"][:] = mat.density + solid["drho"]
+    solid["v"][:] = 0.0
+
+
 def run_cantilever_operator(spacing: float = 0.002, overrides=()) -> Result:
     """The period of the first mode of the SPH elastic operator of the cantilever case,
     by its Rayleigh quotient, without time stepping: impose the mode's displacement u
@@ -52,19 +77,10 @@ def run_cantilever_operator(spacing: float = 0.002, overrides=()) -> Result:
     sim = build_simulation(case)
     solid = sim.state.sets["solid"]
     mat = case.materials["plate"]
-    bulk, shear = mat.moduli()
     x0 = solid["x0"]
     mid = 0.5 * (x0[:, 1].min() + x0[:, 1].max())
     u = 1e-6 * _first_mode(x0[:, 0], x0[:, 1] - mid, mat.poisson_ratio, 0.2)
-    solid["v"][:] = u
-    solid["deviatoric_stress"][:] = 0.0
-    sim.evaluate_rates(0.0)
-    grad = solid["grad_v"].copy()
-    eps = 0.5 * (grad + np.transpose(grad, (0, 2, 1)))
-    trace = np.trace(eps, axis1=1, axis2=2)
-    solid["deviatoric_stress"][:] = 2.0 * shear * (eps - trace[:, None, None] / 3.0 * np.eye(2))
-    solid["rho"][:] = mat.density * (1.0 - trace)  # P = c0^2 (rho - rho0) = -K tr(eps)
-    solid["v"][:] = 0.0
+    _impose_strain(sim, case, u, "plate", "trace")
     sim.evaluate_rates(0.0)
     free = solid["held"] == 0
     mass = solid["mass"][free, None]
@@ -81,6 +97,98 @@ def run_cantilever_operator(spacing: float = 0.002, overrides=()) -> Result:
         )
     )
     result.info = {"particles": len(solid["x"]), "overrides": list(overrides)}
+    return result
+
+
+PLATE_LOAD = 5.0 * 9.81  # body force across the dry plate [m/s^2]: 5 times its weight
+PLATE_LENGTH = 0.1  # free length of the plate of plate.yaml [m]
+PLATE_THICKNESS = 0.005  # [m]
+PLATE_TOL = 0.05  # the elastic gate's tolerance (issue 13), which the plate's stiffness bounds
+
+
+def plate_stiffness(sim, case, pressure: str = "continuity"):
+    """The SPH elastic operator of the solid set as a sparse matrix A over the free
+    particles' displacements, acc = A u (row and column 2 i + k: particle i, axis k):
+    columns by groups of particles 11 lattice spacings apart, whose responses cannot
+    overlap (a displacement reaches 2 kernel supports, 5.2 dx at h = 1.3 dx)."""
+    from scipy.sparse import csr_matrix
+
+    solid = sim.state.sets["solid"]
+    x0 = solid["x0"].copy()
+    dx = sim.config.spacing
+    free = np.flatnonzero(solid["held"] == 0)
+    slot = -np.ones(len(x0), dtype=np.int64)
+    slot[free] = np.arange(len(free))
+    lattice = np.rint((x0 - x0.min(axis=0)) / dx).astype(np.int64)
+    stride = 11
+    colour = (lattice[:, 0] % stride) + stride * (lattice[:, 1] % stride)
+    reach = 2.0 * sim.config.support * 1.01
+    amp = 1.0e-9
+    rows, cols, vals = [], [], []
+    material = next(iter(case.materials))
+    for c in np.unique(colour[free]):
+        group = free[colour[free] == c]
+        tree = cKDTree(x0[group])
+        dist, near = tree.query(x0[free], distance_upper_bound=reach)
+        seen = np.isfinite(dist)
+        for k in range(2):
+            u = np.zeros_like(x0)
+            u[group, k] = amp
+            _impose_strain(sim, case, u, material, pressure)
+            sim.evaluate_rates(0.0)
+            acc = solid["acc"][free[seen]] / amp
+            col = 2 * slot[group[near[seen]]] + k
+            for q in range(2):
+                rows.append(2 * np.flatnonzero(seen) + q)
+                cols.append(col)
+                vals.append(acc[:, q])
+    n = 2 * len(free)
+    matrix = csr_matrix(
+        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n)
+    )
+    return matrix, free
+
+
+def run_plate_static(across: int = 4, pressure: str = "continuity", overrides=()) -> Result:
+    """The static deflection of the dry plate of plate.yaml (the plate of the elastic
+    gate) under a uniform body force ``PLATE_LOAD`` across it, from the SPH operator's
+    linear equilibrium A u = -g (``plate_stiffness``; no time stepping, so neither the
+    integrator nor damping enters), against the Euler-Bernoulli cantilever under a
+    uniform load: the top row's mean displacement against w(y) at its height,
+    w(s) = q s^2 (6 L^2 - 4 L s + s^2) / (24 E' I), q = rho g t, E' = E / (1 - nu^2)."""
+    from scipy.sparse.linalg import spsolve
+
+    spacing = PLATE_THICKNESS / across
+    case = load("solid", "plate", [f"particles.spacing={spacing}", *overrides])
+    start = time.perf_counter()
+    sim = build_simulation(case)
+    solid = sim.state.sets["solid"]
+    matrix, free = plate_stiffness(sim, case, pressure)
+    load_vec = np.zeros(2 * len(free))
+    load_vec[0::2] = PLATE_LOAD
+    u = spsolve(matrix.tocsc(), -load_vec).reshape(-1, 2)
+    x0 = solid["x0"][free]
+    top = x0[:, 1] > x0[:, 1].max() - 0.5 * spacing
+    s = float(x0[top, 1].mean())
+    mat = case.materials["rubber"]
+    e_plane = mat.youngs_modulus / (1.0 - mat.poisson_ratio**2)
+    inertia = PLATE_THICKNESS**3 / 12.0
+    q = mat.density * PLATE_LOAD * PLATE_THICKNESS
+    span = PLATE_LENGTH
+    reference = q * s * s * (6 * span * span - 4 * span * s + s * s) / (24.0 * e_plane * inertia)
+    tip = float(u[top, 0].mean())
+    result = Result("plate static", f"{across} across", runtime=time.perf_counter() - start)
+    result.checks.append(
+        Check(
+            "tip deflection error",
+            100 * abs(tip / reference - 1.0),
+            100 * PLATE_TOL,
+            "%",
+            f"tip {1e3 * tip:.3f} mm against the Euler-Bernoulli {1e3 * reference:.3f} mm"
+            f" at y = {s:.5f} m ({tip / reference - 1.0:+.1%})",
+        )
+    )
+    result.info = {"particles": len(solid["x"]), "pressure": pressure, "ratio": tip / reference}
     return result
 
 

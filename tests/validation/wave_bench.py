@@ -35,7 +35,7 @@ import time
 import numpy as np
 from validation_bench import Check, Result, Runner, load
 
-from sphcli.solver.motion import biesel_ratio, wave_number
+from sphcli.solver.motion import SolitaryPaddle, biesel_ratio, wave_number
 
 HEIGHT_TOL = 0.10  # |H_I - H| / H, 2 to 3 wavelengths from the paddle
 WAVELENGTH_TOL = 0.03  # |L - L_linear| / L_linear
@@ -62,8 +62,15 @@ def goda_suzuki(c1: complex, c2: complex, k: float, delta: float) -> tuple[float
     return float(abs((c2 - c1 / e) / den)), float(abs((c1 * e - c2) / den))
 
 
-def _paddle(case):
-    return next(b.motion for b in case.bodies if getattr(b.motion, "type", "") == "wave_paddle")
+def _source(case):
+    """(the wave maker's keys: height, period, depth; its kind): the case's wave paddle,
+    or else its first wave forcing zone (kind ``forcing``)."""
+    paddle = next(
+        (b.motion for b in case.bodies if getattr(b.motion, "type", "") == "wave_paddle"), None
+    )
+    if paddle is not None:
+        return paddle, paddle.kind
+    return case.wave_zones[0], "forcing"
 
 
 def run_flume(name: str, spacing: float | None = None, reflection: bool = False) -> Result:
@@ -72,7 +79,7 @@ def run_flume(name: str, spacing: float | None = None, reflection: bool = False)
     coefficient of its damping zone."""
     overrides = [] if spacing is None else [f"particles.spacing={spacing}"]
     case = load("waves", name, overrides)
-    paddle = _paddle(case)
+    paddle, kind = _source(case)
     g = float(np.linalg.norm(case.gravity))
     omega = 2.0 * math.pi / paddle.period
     k = wave_number(omega, paddle.depth, g)
@@ -102,20 +109,23 @@ def run_flume(name: str, spacing: float | None = None, reflection: bool = False)
     target = paddle.height
     kh = k * paddle.depth
     res = Result(
-        f"wave_flume_{paddle.kind}",
+        f"wave_flume_{kind}",
         f"dx = {case.particles.spacing:g} m ({paddle.depth / case.particles.spacing:.3g} in"
         f" the depth, H = {target / case.particles.spacing:.3g} dx)",
         runtime=runtime,
     )
     height = float(np.mean(heights))
+    maker = "a forcing zone"
+    if kind != "forcing":
+        ratio = biesel_ratio(kind, kh)
+        maker = f"stroke {target / ratio:.4g} m, H/S = {ratio:.5g}"
     res.checks.append(
         Check(
             f"incident wave height at {x['g0'] / wavelength:.3g}-{x['g2'] / wavelength:.3g} L",
             abs(height - target) / target,
             HEIGHT_TOL,
             detail=f"H_I = {height:.4g} m (pairs: {', '.join(f'{h:.4g}' for h in heights)}),"
-            f" target {target:g} m (stroke {target / biesel_ratio(paddle.kind, kh):.4g} m,"
-            f" H/S = {biesel_ratio(paddle.kind, kh):.5g})",
+            f" target {target:g} m ({maker})",
         )
     )
     res.checks.append(
@@ -155,6 +165,209 @@ def run_piston(spacing: float | None = None) -> Result:
     return run_flume("piston_flume", spacing, reflection=True)
 
 
+def run_forcing(spacing: float | None = None) -> Result:
+    """Forcing zone in a periodic flume, the piston's target wave, with the reflection
+    coefficient."""
+    return run_flume("forcing_flume", spacing, reflection=True)
+
+
 def run_flap(spacing: float | None = None) -> Result:
     """Flap paddle, h = 0.4 m, T = 1.0 s, H = 0.05 m."""
     return run_flume("flap_flume", spacing)
+
+
+# ------------------------------------------------------- solitary wave, focused group
+#
+# One solitary wave (Goring's piston; Goring, "Tsunamis: the propagation of long waves
+# onto a shelf", Report KH-R-38, Caltech (1978)) of height H in depth h travels at
+# c = sqrt(g (h + H)) with eta = H sech^2(k (x - c t)), k = sqrt(3 H / (4 h^3)); a focused
+# group (Baldock, Swan & Taylor, Phil. Trans. R. Soc. Lond. A 354 (1996) 649) has its
+# largest linear crest A at x_f at t_f. Both are sampled every SAMPLE_STEP seconds at
+# their gauges (every probe of the case, in its order) from the run's start.
+
+SAMPLE_STEP = 0.02  # [s]
+CELERITY_TOL = 0.03  # |c - sqrt(g (h + H))| / sqrt(g (h + H))
+SOLITARY_HEIGHT_TOL = 0.10  # |crest - H| / H at the first gauge
+FOCUS_TIME_TOL = 0.10  # |t_crest - t_f|, in peak periods
+FOCUS_CREST_TOL = 0.15  # |crest - A| / A at x_f
+
+
+def _sample_gauges(case) -> tuple[Runner, np.ndarray, dict[str, np.ndarray], float]:
+    """(the runner, the times, each gauge's elevation above the still water [m] at them,
+    the wall time [s]): the case run from 0 to its end, sampled every SAMPLE_STEP."""
+    paddle = next(b.motion for b in case.bodies if getattr(b.motion, "type", "") == "wave_paddle")
+    times = SAMPLE_STEP * np.arange(1, int(round(case.time.end / SAMPLE_STEP)) + 1)
+    names = [p.name for p in case.probes]
+    clock = time.perf_counter()
+    run = Runner(case)
+    eta = {name: [] for name in names}
+    for t in times:
+        run.run_to(float(t))
+        for name in names:
+            eta[name].append(run.probe(name)[0] - paddle.depth)
+    runtime = time.perf_counter() - clock
+    return run, times, {name: np.array(v) for name, v in eta.items()}, runtime
+
+
+def _vertex(t: np.ndarray, eta: np.ndarray, i: int) -> tuple[float, float]:
+    """(t, eta) at the vertex of the parabola through samples i - 1, i, i + 1 (the
+    extreme at sample i, spaced evenly)."""
+    i = min(max(i, 1), len(t) - 2)
+    a, b, c = eta[i - 1], eta[i], eta[i + 1]
+    den = a - 2.0 * b + c
+    s = 0.5 * (a - c) / den if den != 0.0 else 0.0
+    return float(t[i] + s * (t[1] - t[0])), float(b - 0.25 * (a - c) * s)
+
+
+def _solitary_crest(t: np.ndarray, eta: np.ndarray) -> tuple[float, float]:
+    """(arrival time [s], crest height [m]): the vertex of the least-squares parabola
+    through the samples of the highest crest's hump above 90 % of its peak sample."""
+    i = int(np.argmax(eta))
+    top = 0.9 * eta[i]
+    lo, hi = i, i
+    while lo > 0 and eta[lo - 1] > top:
+        lo -= 1
+    while hi < len(eta) - 1 and eta[hi + 1] > top:
+        hi += 1
+    if hi - lo < 2:
+        return _vertex(t, eta, i)
+    tt = t[lo : hi + 1] - t[i]
+    c2, c1, c0 = np.polyfit(tt, eta[lo : hi + 1], 2)
+    if c2 >= 0.0:
+        return float(t[i]), float(eta[i])
+    s = -c1 / (2.0 * c2)
+    return float(t[i] + s), float(c0 - c1 * c1 / (4.0 * c2))
+
+
+def run_solitary(spacing: float | None = None) -> Result:
+    """Goring's solitary wave, h = 0.5 m, H = 0.1 m (``waves/solitary_flume.yaml``): the
+    celerity from the crest's arrival times at the gauges against sqrt(g (h + H)), and
+    the crest height at the first gauge against H."""
+    overrides = [] if spacing is None else [f"particles.spacing={spacing}"]
+    case = load("waves", "solitary_flume", overrides)
+    paddle = next(b.motion for b in case.bodies if getattr(b.motion, "type", "") == "wave_paddle")
+    g = float(np.linalg.norm(case.gravity))
+    h, height = paddle.depth, paddle.height
+    theory = SolitaryPaddle(height, h, g)
+    c = theory.celerity
+    run, times, eta, runtime = _sample_gauges(case)
+    names = list(eta)
+    x = np.array([run.probes[name].position[0] for name in names])
+    crests = [_solitary_crest(times, eta[name]) for name in names]
+    arrival = np.array([a for a, _ in crests])
+    crest = np.array([b for _, b in crests])
+    slope, _ = np.polyfit(x, arrival, 1)
+    measured_c = 1.0 / slope
+    # the crest passes the paddle's mid-stroke, S / 2 from its rest position, at T_0
+    predicted = theory.delay + (x - 0.5 * theory.stroke) / c
+    dx = case.particles.spacing
+    res = Result(
+        "wave_flume_solitary",
+        f"dx = {dx:g} m ({h / dx:.3g} in the depth, H = {height / dx:.3g} dx)",
+        runtime=runtime,
+    )
+    res.checks.append(
+        Check(
+            f"celerity (crest arrival at x = {', '.join(f'{v:g}' for v in x)} m)",
+            abs(measured_c - c) / c,
+            CELERITY_TOL,
+            detail=f"c = {measured_c:.4g} m/s, sqrt(g (h + H)) = {c:.5g} m/s",
+        )
+    )
+    res.checks.append(
+        Check(
+            f"crest height at {x[0] / h:.3g} depths from the paddle",
+            abs(crest[0] - height) / height,
+            SOLITARY_HEIGHT_TOL,
+            detail=f"crest {crest[0]:.4g} m, H = {height:g} m",
+        )
+    )
+    res.info["crest heights at the gauges [m]"] = ", ".join(f"{v:.4g}" for v in crest)
+    res.info["arrival times, SPH - first-order theory [s]"] = ", ".join(
+        f"{a:.3f} - {p:.3f}" for a, p in zip(arrival, predicted, strict=True)
+    )
+    res.info["steps"] = run.state.step
+    res.info["fluid particles"] = len(run.state.fluid)
+    res.series = {"t": times, "gauges": names, **eta, "depth": 0.0}
+    res.series["levels"] = ([height], f"H = {height:g} m")
+    return res
+
+
+def run_focused(spacing: float | None = None) -> Result:
+    """A focused JONSWAP group from a piston, h = 0.5 m, T_p = 1.3 s, A = 0.05 m at
+    x_f = 5 m, t_f = 10 s (``waves/focused_flume.yaml``): the time of the largest crest
+    at x_f against t_f, the gauge of the largest crest against x_f's, and the crest
+    height at x_f against A; crests and troughs against linear theory."""
+    overrides = [] if spacing is None else [f"particles.spacing={spacing}"]
+    case = load("waves", "focused_flume", overrides)
+    motion = next(b.motion for b in case.bodies if getattr(b.motion, "type", "") == "wave_paddle")
+    focus = motion.focus
+    tp = motion.peak_period
+    run, times, eta, runtime = _sample_gauges(case)
+    theory = next(m.signals[0] for m in run.sim.config.motions if m.kind == "wave_paddle")
+    start = motion.start or 0.0
+    names = list(eta)
+    x = np.array([run.probes[name].position[0] for name in names])
+    crests = [_vertex(times, eta[name], int(np.argmax(eta[name]))) for name in names]
+    linear = {
+        name: np.array([theory.elevation(xi, t - start) for t in times])
+        for name, xi in zip(names, x, strict=True)
+    }
+    at = int(np.argmin(abs(x - focus.position)))
+    gauge = names[at]
+    t_crest, crest = crests[at]
+    window = abs(times - t_crest) <= tp
+    trough = _vertex(
+        times, eta[gauge], int(np.flatnonzero(window)[0] + eta[gauge][window].argmin())
+    )
+    lin_window = abs(times - focus.time) <= tp
+    lin_trough = float(linear[gauge][lin_window].min())
+    largest = int(np.argmax([b for _, b in crests]))
+    dx = case.particles.spacing
+    res = Result(
+        "wave_flume_focused",
+        f"dx = {dx:g} m ({motion.depth / dx:.3g} in the depth, A = {focus.crest / dx:.3g} dx)",
+        runtime=runtime,
+    )
+    res.checks.append(
+        Check(
+            f"time of the largest crest at x_f = {x[at]:g} m",
+            abs(t_crest - focus.time),
+            FOCUS_TIME_TOL * tp,
+            unit="s",
+            detail=f"t = {t_crest:.3f} s, t_f = {focus.time:g} s (tolerance T_p / 10)",
+        )
+    )
+    res.checks.append(
+        Check(
+            "place of the largest crest over the gauges",
+            abs(x[largest] - x[at]),
+            0.0,
+            unit="m",
+            detail=f"at {names[largest]}, x = {x[largest]:g} m; x_f = {x[at]:g} m",
+        )
+    )
+    res.checks.append(
+        Check(
+            f"crest height at x_f = {x[at]:g} m",
+            abs(crest - focus.crest) / focus.crest,
+            FOCUS_CREST_TOL,
+            detail=f"crest {crest:.4g} m, A = {focus.crest:g} m (linear); trough"
+            f" {trough[1]:.4g} m at {trough[0]:.3f} s (linear {lin_trough:.4g} m)",
+        )
+    )
+    res.info["largest crests at the gauges, SPH / linear [m]"] = ", ".join(
+        f"{b:.4g} / {linear[name].max():.4g}" for (_, b), name in zip(crests, names, strict=True)
+    )
+    res.info["their times, SPH / linear [s]"] = ", ".join(
+        f"{a:.3f} / {times[linear[name].argmax()]:.3f}"
+        for (a, _), name in zip(crests, names, strict=True)
+    )
+    res.info["deepest troughs at the gauges, SPH / linear [m]"] = ", ".join(
+        f"{eta[name].min():.4g} / {linear[name].min():.4g}" for name in names
+    )
+    res.info["steps"] = run.state.step
+    res.info["fluid particles"] = len(run.state.fluid)
+    res.series = {"t": times, "gauges": names, **eta, "depth": 0.0}
+    res.series["levels"] = ([focus.crest], f"A = {focus.crest:g} m (linear)")
+    return res

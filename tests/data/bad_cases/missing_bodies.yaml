@@ -1,4 +1,4 @@
-# expect: bodies: no fluid or solid: give a body with role fluid or solid, or an inlet
+# expect: bodies: nothing moves: give a body with role fluid or solid, a free rigid body or an inlet
 name: good_case
 description: test fixture
 dimensions: 2

@@ -1,4 +1,4 @@
-# expect: bodies: no fluid
+# expect: bodies: nothing moves
 name: good_case
 description: test fixture
 dimensions: 2

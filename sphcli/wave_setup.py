@@ -1,0 +1,143 @@
+"""Case -> wave zones and damping zones: the resolved zones of physics/damping.py
+(numerical beaches) and physics/wave_forcing.py (force attractors) and their modules.
+
+A zone's extent along its direction is that of its region's bounding box; a wave
+zone's direction is horizontal and its wave number follows from the case's |g|. Each
+zone must hold fluid at t = 0 (``check_zones``), unless inlets may bring it later.
+"""
+
+import math
+from functools import partial
+
+import numpy as np
+
+from sphcli.case.loader import CaseError
+from sphcli.case.models import Case
+from sphcli.geometry.shapes import GeometryError, build_shape
+from sphcli.physics.damping import DampingModule, Zone, zone_extent, zone_particles
+from sphcli.physics.wave_forcing import ForcingZone, WaveForcingModule
+from sphcli.solver.config import SolverConfig
+from sphcli.solver.motion import wave_number
+from sphcli.solver.state import ParticleSet
+
+
+def _error(case: Case, path: str, message: str) -> CaseError:
+    return CaseError(message, file=case.source_path, path=path)
+
+
+def damping_zones(case: Case) -> list[Zone]:
+    """The resolved damping zones of the case (physics/damping.py): each zone's extent
+    along its direction is that of its region's bounding box."""
+    zones = []
+    for i, z in enumerate(case.damping_zones):
+        path = f"damping_zones[{i}]"
+        try:
+            shape = build_shape(z.region, case.dimensions, case.base_dir)
+        except GeometryError as exc:
+            raise _error(case, f"{path}.region", str(exc)) from exc
+        lo, hi = (np.asarray(b, dtype=float) for b in shape.bounds())
+        e = np.asarray(z.direction, dtype=float)
+        e /= np.linalg.norm(e)
+        start, length = zone_extent(lo, hi, e)
+        if not (math.isfinite(length) and length > 0.0):
+            raise _error(
+                case,
+                f"{path}.region",
+                f"damping zone {z.name!r} has no finite extent along its direction",
+            )
+        zones.append(Zone(z.name, shape, lo, hi, e, start, length, z.strength))
+    return zones
+
+
+def add_damping_module(case: Case, config: SolverConfig) -> None:
+    """Damping zones on: their module in ``config`` (no-op without zones)."""
+    if case.damping_zones:
+        config.extra_modules.append(partial(DampingModule, damping_zones(case)))
+
+
+def wave_zones(case: Case) -> list[ForcingZone]:
+    """The resolved wave forcing zones of the case (physics/wave_forcing.py): the extent
+    of each along its (horizontal) direction is that of its region's bounding box; the
+    wave number from the case's |g|."""
+    zones = []
+    g = np.asarray(case.gravity, dtype=float)
+    g_abs = float(np.linalg.norm(g))
+    for i, z in enumerate(case.wave_zones):
+        path = f"wave_zones[{i}]"
+        if g_abs == 0.0:
+            raise _error(case, path, "a wave zone needs gravity (the case's is zero)")
+        try:
+            shape = build_shape(z.region, case.dimensions, case.base_dir)
+        except GeometryError as exc:
+            raise _error(case, f"{path}.region", str(exc)) from exc
+        lo, hi = (np.asarray(b, dtype=float) for b in shape.bounds())
+        up = -g / g_abs
+        e = np.asarray(z.direction, dtype=float)
+        e /= np.linalg.norm(e)
+        if abs(float(e @ up)) > 1e-9:
+            raise _error(
+                case,
+                f"{path}.direction",
+                "the wave direction must be horizontal (normal to gravity)",
+            )
+        start, length = zone_extent(lo, hi, e)
+        if not (math.isfinite(length) and length > 0.0):
+            raise _error(
+                case,
+                f"{path}.region",
+                f"wave zone {z.name!r} has no finite extent along its direction",
+            )
+        omega = 2.0 * math.pi / z.period
+        ramp = 2.0 * z.period if z.ramp is None else z.ramp
+        zones.append(
+            ForcingZone(
+                z.name,
+                shape,
+                lo,
+                hi,
+                e,
+                up,
+                start,
+                length,
+                z.height,
+                omega,
+                wave_number(omega, z.depth, g_abs),
+                z.depth,
+                ramp,
+                z.strength,
+                z.surface,
+            )
+        )
+    return zones
+
+
+def add_wave_forcing_module(case: Case, config: SolverConfig) -> None:
+    """Wave forcing zones on: their module in ``config`` (no-op without zones)."""
+    if case.wave_zones:
+        zones = wave_zones(case)
+        config.extra_modules.append(
+            lambda cfg, state: WaveForcingModule(zones, case.particles.spacing, cfg, state)
+        )
+
+
+def check_zones(case: Case, fluid: ParticleSet) -> None:
+    """Every damping and wave zone holds fluid at t = 0 (a zone outside the water, or
+    outside the domain, would do nothing), unless inlets may bring fluid later."""
+    if case.inlets:
+        return
+    for i, zone in enumerate(damping_zones(case)):
+        if not len(zone_particles(zone, fluid["x"])):
+            raise _error(
+                case,
+                f"damping_zones[{i}].region",
+                f"damping zone {zone.name!r} holds no fluid particle at t = 0 (it lies"
+                " outside the water or the domain)",
+            )
+    for i, zone in enumerate(wave_zones(case)):
+        if not len(zone_particles(zone, fluid["x"])):
+            raise _error(
+                case,
+                f"wave_zones[{i}].region",
+                f"wave zone {zone.name!r} holds no fluid particle at t = 0 (it lies"
+                " outside the water or the domain)",
+            )

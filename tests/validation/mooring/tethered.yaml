@@ -1,0 +1,48 @@
+# A buoyant box held under water by a taut vertical tendon (issue 15 validation 5): a
+# 0.2 m x 0.2 m box of density 500 with its centre 0.5 m deep in 1 m of water, on a
+# tendon (EA = 7700 N, one cable per metre) from an anchor on the floor to the middle
+# of its bottom. At rest the tendon holds buoyancy minus weight,
+# (rho_w - rho_b) g V = 500 x 9.81 x 0.04 = 196.2 N per metre, less the rope's small
+# net buoyancy.
+name: tethered_box
+dimensions: 2
+domain:
+  min: [-0.1, -0.1]
+  max: [1.1, 1.3]
+particles:
+  spacing: 0.02
+gravity: [0.0, -9.81]
+materials:
+  water: {type: fluid, density: 1000.0, viscosity: 1.0e-3, sound_speed: 40.0}
+bodies:
+  - name: water
+    role: fluid
+    material: water
+    shape: {type: box, min: [0.0, 0.0], max: [1.0, 1.0]}
+    initial: {hydrostatic: true}
+  - name: tank
+    role: wall
+    shape: {type: box, min: [0.0, 0.0], max: [1.0, 1.2]}
+    open_faces: ["+y"]
+  - name: box
+    role: rigid
+    shape: {type: box, min: [0.4, 0.4], max: [0.6, 0.6]}
+    density: 500.0
+    constraints: {fixed: [rotation]}
+moorings:
+  - name: tendon
+    body: box
+    fairlead: [0.5, 0.4]
+    anchor: [0.5, 0.0]
+    length: 0.39
+    youngs_modulus: 9.8e7
+    diameter: 0.01
+    mass_per_length: 0.1
+    segments: 10
+time:
+  end: 2.0
+output:
+  interval: 0.1
+probes:
+  - {name: box, type: body, body: box, interval: 0.005}
+  - {name: tendon, type: mooring, mooring: tendon, interval: 0.005}
