@@ -9,7 +9,7 @@ dam_break_fine, spheric2, conservation; heat and rheology (heat_bench.py,
 rheology_bench.py); solids (solid_bench.py): cantilever, cantilever_operator, rings,
 taylor_bar, elastic_gate; brittle damage (damage_bench.py): rod_fragments, compression;
 floating bodies and moorings (floating_bench.py): floating_draft, floating_heave,
-rise_and_sink, tendon_in_air, tendon_in_water;
+rise_and_sink, rigid_collision, tendon_in_air, tendon_in_water;
 wave makers and damping zones (wave_bench.py): wave_piston, wave_flap, wave_forcing,
 wave_solitary, wave_focused.
 ``--quick`` runs the coarse resolutions of the default test suite (and SPHERIC 2 at
@@ -184,6 +184,10 @@ BENCHMARKS = {
     "rise_and_sink": (
         lambda: [floating.run_rise_sink(0.02), floating.run_rise_sink(0.01)],
         lambda: floating.run_rise_sink(0.02),
+    ),
+    "rigid_collision": (
+        lambda: [floating.run_collision(0.02), floating.run_collision(0.01)],
+        lambda: floating.run_collision(0.02),
     ),
     # moorings (issue 15): the box 10 and 20 particles across
     "tendon_in_air": (
@@ -486,7 +490,7 @@ def plot(res, path: Path) -> bool:
     elif b.startswith("wave_flume"):
         fig, ax = plt.subplots(figsize=(7, 4))
         _plot_waves(res, ax)
-    elif b.startswith(("floating", "rising", "hanging", "tethered")):
+    elif b.startswith(("floating", "rising", "hanging", "tethered")):  # collision: no plot
         fig, ax = plt.subplots(figsize=(7, 4))
         _plot_floating(res, ax)
     elif res.series and any(k in res.series for k in ("T", "front", "u")):

@@ -6,7 +6,8 @@ moving wall and nothing more. Without one it is free (physics/rigid.py): its mas
 ``density`` times the shape's volume, or ``mass``, with the centre of mass and inertia
 from the shape (``mass_properties``) unless given; its ``constraints`` hold degrees of
 freedom (2D: x, y, rotation; 3D: x, y, z and rotation, or rotation_x, rotation_y,
-rotation_z, two of which held leave the body turning about the third).
+rotation_z, two of which held leave the body turning about the third); its
+``initial.velocity`` (numbers) is that of its centre.
 """
 
 from __future__ import annotations
@@ -99,6 +100,17 @@ def rigid_body(case: Case, index: int) -> RigidBody:
         if body.inertia is not None:
             inertia = _given_inertia(case, path, body.inertia, inertia)
     rotation, axis = _rotation(case, index, fixed)
+    velocity = np.zeros(3)
+    if body.initial.velocity is not None:
+        given = body.initial.velocity
+        if not all(isinstance(v, float) for v in given) or len(given) != dim:
+            raise _error(
+                case,
+                f"{path}.initial.velocity",
+                f"a rigid body starts with one velocity, that of its centre: {dim} numbers"
+                f" [m/s] (given {given})",
+            )
+        velocity[:dim] = given
     translation = np.array([k in fixed for k in "xyz"])
     if dim == 2:
         translation[2] = True
@@ -112,6 +124,7 @@ def rigid_body(case: Case, index: int) -> RigidBody:
         rotation=rotation,
         axis=axis,
         friction=body.friction or 0.0,
+        velocity=velocity,
     )
 
 

@@ -44,7 +44,8 @@ Probe types (CASE_FORMAT.md), columns after ``time``:
   of the centre, the angular velocity the body's own and the torque about the centre,
   then its orientation: the quaternion ``q_w, q_x, q_y, q_z`` and ``roll, pitch, yaw``
   [rad] (R = Rz(yaw) Ry(pitch) Rx(roll)), in 2D the ``angle`` about z, read from the
-  rigid state of the snapshot (frames carry it as field data).
+  rigid state of the snapshot (frames carry it as field data; a frame without the
+  ``body`` field gives the pose alone, its force and torque NaN).
 - ``mooring``: ``fairlead_tension`` and ``anchor_tension`` [N] of a mooring line
   (physics/mooring.py), after the last step.
 
@@ -463,6 +464,11 @@ def _body(probe, snapshot, ctx, cache) -> list[float]:
         else:
             has_force = False
     if not xs:
+        if rigid_row is not None and _rigid_state(snapshot, rigid_row) is not None:
+            # a frame without the ``body`` field: the pose from the rigid state alone
+            c, v, omega, _, orientation = _rigid_pose(snapshot, rigid_row, np.zeros((0, dim)), dim)
+            unknown = [math.nan] * (dim + ntorque)
+            return [float(a) for a in (*c, *v, *unknown, *omega, *orientation)]
         return [math.nan] * (3 * dim + 2 * ntorque + nangles)
     x = np.concatenate(xs)
     vk = np.concatenate(vs)
@@ -487,13 +493,21 @@ def _body(probe, snapshot, ctx, cache) -> list[float]:
     return [float(a) for a in (*c, *v, *force, *torque, *omega, *orientation)]
 
 
+def _rigid_state(snapshot: Snapshot, row: int) -> np.ndarray | None:
+    """Row ``row`` of the snapshot's rigid state, or None where it has none."""
+    state = snapshot.get(RIGID, {}).get("state")
+    if state is None or len(state) <= row:
+        return None
+    return state[row]
+
+
 def _rigid_pose(snapshot: Snapshot, row: int, x: np.ndarray, dim: int):
     """(centre of mass, its velocity, angular velocity, particle arms about the centre,
     quaternion and angles) of a free rigid body from the snapshot's rigid state (NaN
     where the snapshot has none, e.g. a frame written before rigid bodies)."""
     nan = math.nan
-    state = snapshot.get(RIGID, {}).get("state")
-    if state is None or len(state) <= row:
+    r = _rigid_state(snapshot, row)
+    if r is None:
         arm = x - x.mean(axis=0)
         return (
             [nan] * dim,
@@ -502,7 +516,6 @@ def _rigid_pose(snapshot: Snapshot, row: int, x: np.ndarray, dim: int):
             arm,
             [nan] * (7 if dim == 3 else 5),
         )
-    r = state[row]
     q = r[QUATERNION]
     c = r[POSITION][:dim]
     omega = r[OMEGA]

@@ -184,6 +184,8 @@ class RigidBody:
     rotation: str = "free"
     axis: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 1.0]))
     friction: float = 0.0
+    #: the velocity of the centre at t = 0 [m/s] (3 components)
+    velocity: np.ndarray = field(default_factory=lambda: np.zeros(3))
 
     def __post_init__(self) -> None:
         #: I0^-1, and the smallest principal moment (for the step limit)
@@ -196,6 +198,7 @@ class RigidBody:
         row = np.zeros(ROW)
         row[POSITION] = self.center
         row[QUATERNION] = (1.0, 0.0, 0.0, 0.0)
+        row[VELOCITY] = np.where(self.fixed, 0.0, self.velocity)
         return row
 
     def angular_velocity(self, row: np.ndarray) -> np.ndarray:
@@ -430,6 +433,7 @@ class RigidModule(PhysicsModule):
         self.friction = np.array([b.friction for b in bodies])
         if "rigid" not in state.extra:
             state.extra["rigid"] = np.array([b.initial_row() for b in bodies])
+            self.place(state)
         #: the state rows at the start of a predictor-corrector step
         self._start: np.ndarray | None = None
         #: the mooring lines (MooredBodies), restored from the state on a restart
@@ -441,12 +445,12 @@ class RigidModule(PhysicsModule):
         return state.extra["rigid"]
 
     # --- placement ------------------------------------------------------------
-    def place(self, sim) -> None:
+    def place(self, state) -> None:
         """Every body's particles at its pose: x = c + R r, v = u + w x (R r), and their
         normals turned by R."""
-        wall = sim.state.wall
+        wall = state.wall
         dim = self.dim
-        rows = self.table(sim.state)
+        rows = self.table(state)
         for b, members, offsets, row in zip(
             self.bodies, self.members, self.offsets, rows, strict=True
         ):
@@ -568,7 +572,7 @@ class RigidModule(PhysicsModule):
                 b.turn(row, 0.5 * dt)
                 b.kick(row, row[FORCE], row[TORQUE], 0.5 * dt)
                 row[POSITION] += 0.5 * dt * np.where(b.fixed, 0.0, u0)
-        self.place(sim)
+        self.place(sim.state)
 
     def correct(self, sim, dt):
         rows = self.table(sim.state)
@@ -584,7 +588,7 @@ class RigidModule(PhysicsModule):
                 row[POSITION] += dt * np.where(b.fixed, 0.0, row[VELOCITY])
                 b.turn(row, dt)
                 b.kick(row, force, torque, 0.5 * dt)
-        self.place(sim)
+        self.place(sim.state)
 
     def store(self, sim):
         if self.moorings is not None:

@@ -87,6 +87,12 @@ BAD = [
         "lists a degree of freedom twice",
     ),
     (
+        "initial_velocity_expression",
+        set_key(lambda d: box(d).setdefault("initial", {}), "velocity", ["x", 0.0]),
+        "bodies[2].initial.velocity",
+        "a rigid body starts with one velocity, that of its centre: 2 numbers",
+    ),
+    (
         "mooring_on_wall",
         set_key(line, "body", "tank"),
         "moorings[0].body",
@@ -198,3 +204,34 @@ def test_given_mass_centre_and_inertia_are_used():
     assert (body.mass, body.inertia[2, 2]) == (12.0, 0.2)
     np.testing.assert_allclose(body.center, [0.5, 0.45, 0.0])
     assert body.rotation == "axis" and math.isclose(body.smallest_moment, 0.2)
+
+
+def test_rigid_pose_in_frames_gives_the_live_probe(tmp_path):
+    """Frames carry the rigid bodies' state (field data), so a body probe post-processed
+    on a frame reads what the live probe read at that time."""
+    from click.testing import CliRunner
+
+    from sphcli.cli import main
+    from sphcli.io.frames import list_frames, read_frame
+    from sphcli.io.probes import evaluate_probe, snapshot_from_frame
+    from sphcli.setup import build_config, probe_context
+
+    case_path = TETHERED.parent.parent / "floating" / "collision.yaml"
+    out = tmp_path / "run"
+    result = CliRunner().invoke(main, ["run", str(case_path), "--end", "0.2", "-q", "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    time, path = list_frames(out)[-1]
+    assert time == pytest.approx(0.2)
+    _, arrays = read_frame(path)
+    assert arrays["_rigid"]["state"].shape == (2, 22)
+    case = case_from_dict(yaml.safe_load((out / "case.yaml").read_text()), base_dir=out)
+    ctx = probe_context(case, build_config(case))
+    probe = next(p for p in case.probes if p.name == "right")
+    from_frame = evaluate_probe(probe, snapshot_from_frame(arrays, 2), ctx, {})
+    live = np.genfromtxt(out / "probes" / "right.csv", delimiter=",", skip_header=1)[-1]
+    assert live[0] == pytest.approx(0.2)
+    # position, velocity, angular velocity and orientation as live (the frame's float64);
+    # the force and torque need the frame's `body` and `force` fields, not written here
+    pose = [0, 1, 2, 3, 7, 8, 9, 10, 11, 12]
+    np.testing.assert_allclose(np.array(from_frame)[pose], live[1:][pose], rtol=1e-12, atol=1e-15)
+    assert np.isnan(from_frame[4:7]).all()

@@ -246,3 +246,65 @@ def run_tethered(spacing: float | None = None) -> Result:
     )
     res.series["tension"] = (times, s["tendon"], expected)
     return res
+
+
+COLLISION_RESTITUTION_TOL = 0.02  # |e - 1|: the wall-force contact has no dashpot
+COLLISION_MOMENTUM_TOL = 1e-12  # |sum m u| / (m |u0|)
+
+
+def run_collision(spacing: float | None = None) -> Result:
+    """Two boxes colliding head-on in empty space (floating/collision.yaml): the total
+    momentum stays zero to round-off, the outer particle layers of the two (half a
+    spacing under each surface) never come nearer than half a spacing (the surfaces
+    overlap by less than half a spacing), and the boxes part with their speeds: the
+    contact is a conservative repulsion, restitution 1 within 2 %."""
+    from sphcli.physics.rigid import VELOCITY
+
+    case = load("floating", "collision", _overrides(spacing))
+    clock = time.perf_counter()
+    run = Runner(case)
+    sim = run.sim
+    bodies = sim.module("rigid").bodies
+    wall = sim.state.wall
+    left, right = (wall["body"] == run.ctx.body_ids[name] for name in ("left", "right"))
+    dx = case.particles.spacing
+    speed0 = abs(case.bodies[0].initial.velocity[0])
+    momentum0 = bodies[0].mass * speed0
+    gaps, drift = [], 0.0
+    while sim.state.time < case.time.end - 1e-12:
+        sim.step()
+        gaps.append(float(wall["x"][right][:, 0].min() - wall["x"][left][:, 0].max()))
+        rows = sim.state.extra["rigid"]
+        total = sum(b.mass * r[VELOCITY] for b, r in zip(bodies, rows, strict=True))
+        drift = max(drift, float(np.linalg.norm(total)))
+    rows = sim.state.extra["rigid"]
+    speeds = [float(r[VELOCITY][0]) for r in rows]
+    res = Result("colliding rigid boxes", _resolution(case), runtime=time.perf_counter() - clock)
+    res.checks.append(
+        Check(
+            "total momentum (largest over the run)",
+            drift / momentum0,
+            COLLISION_MOMENTUM_TOL,
+            detail=f"|sum m u| <= {drift:.3g} kg m/s against m |u0| = {momentum0:g}",
+        )
+    )
+    closest = min(gaps)
+    res.checks.append(
+        Check(
+            "surfaces overlap (in spacings)",
+            max(0.0, (dx - closest) / dx),
+            0.5,
+            detail=f"the outer layers came within {closest:.4g} m ({closest / dx:.3f} dx);"
+            " the surfaces touch at 1 dx",
+        )
+    )
+    restitution = (speeds[1] - speeds[0]) / (2.0 * speed0)
+    res.checks.append(
+        Check(
+            "restitution (parting speed over closing speed)",
+            abs(restitution - 1.0),
+            COLLISION_RESTITUTION_TOL,
+            detail=f"e = {restitution:.4f}; final u = {speeds[0]:.4g}, {speeds[1]:.4g} m/s",
+        )
+    )
+    return res

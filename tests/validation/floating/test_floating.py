@@ -2,9 +2,9 @@
 runners in tests/validation/floating_bench.py, at the cases' spacings here and at two
 finer ones in scripts/validate.py): the draft of a box at rest, the heave period of a
 box released above its equilibrium, a light box rising and a dense one sinking to the
-floor without going through it."""
+floor without going through it, two boxes colliding head-on in empty space."""
 
-from floating_bench import run_draft, run_heave, run_rise_sink
+from floating_bench import run_collision, run_draft, run_heave, run_rise_sink
 from validation_bench import assert_checks
 
 
@@ -22,5 +22,11 @@ def test_heave_period_of_a_released_box():
 
 def test_light_box_rises_and_dense_box_sinks():
     res = run_rise_sink()
+    print(res.summary())
+    assert_checks(res)
+
+
+def test_colliding_boxes_conserve_momentum_and_part():
+    res = run_collision()
     print(res.summary())
     assert_checks(res)
