@@ -125,19 +125,15 @@ def check_zones(case: Case, fluid: ParticleSet) -> None:
     outside the domain, would do nothing), unless inlets may bring fluid later."""
     if case.inlets:
         return
-    for i, zone in enumerate(damping_zones(case)):
-        if not len(zone_particles(zone, fluid["x"])):
-            raise _error(
-                case,
-                f"damping_zones[{i}].region",
-                f"damping zone {zone.name!r} holds no fluid particle at t = 0 (it lies"
-                " outside the water or the domain)",
-            )
-    for i, zone in enumerate(wave_zones(case)):
-        if not len(zone_particles(zone, fluid["x"])):
-            raise _error(
-                case,
-                f"wave_zones[{i}].region",
-                f"wave zone {zone.name!r} holds no fluid particle at t = 0 (it lies"
-                " outside the water or the domain)",
-            )
+    for key, what, zones in (
+        ("damping_zones", "damping zone", damping_zones(case)),
+        ("wave_zones", "wave zone", wave_zones(case)),
+    ):
+        for i, zone in enumerate(zones):
+            if not len(zone_particles(zone, fluid["x"])):
+                raise _error(
+                    case,
+                    f"{key}[{i}].region",
+                    f"{what} {zone.name!r} holds no fluid particle at t = 0 (it lies"
+                    " outside the water or the domain)",
+                )

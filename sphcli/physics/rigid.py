@@ -188,10 +188,14 @@ class RigidBody:
     velocity: np.ndarray = field(default_factory=lambda: np.zeros(3))
 
     def __post_init__(self) -> None:
-        #: I0^-1, and the smallest principal moment (for the step limit)
-        self.inertia_inv = np.linalg.inv(self.inertia)
-        self.smallest_moment = float(np.min(np.linalg.eigvalsh(self.inertia)))
-        if self.rotation == "axis":
+        #: I0^-1 of a freely turning body (a body turning about one axis needs only the
+        #: moment about it, and a flat 2D shape's full tensor may be singular), and the
+        #: smallest moment it turns with (for the step limit)
+        self.inertia_inv = None
+        if self.rotation == "free":
+            self.inertia_inv = np.linalg.inv(self.inertia)
+            self.smallest_moment = float(np.min(np.linalg.eigvalsh(self.inertia)))
+        else:
             self.smallest_moment = float(self.axis @ self.inertia @ self.axis)
 
     def initial_row(self) -> np.ndarray:

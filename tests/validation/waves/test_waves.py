@@ -20,25 +20,26 @@ from validation_bench import assert_checks
 from wave_bench import run_flap, run_focused, run_forcing, run_piston, run_solitary
 
 
-@pytest.fixture(scope="module")
-def piston():
-    res = run_piston()
+def _ran(runner):
+    """The runner's result, its summary printed (shown with pytest -s or on failure)."""
+    res = runner()
     print(res.summary())
     return res
+
+
+@pytest.fixture(scope="module")
+def piston():
+    return _ran(run_piston)
 
 
 @pytest.fixture(scope="module")
 def forcing():
-    res = run_forcing()
-    print(res.summary())
-    return res
+    return _ran(run_forcing)
 
 
 @pytest.fixture(scope="module")
 def flap():
-    res = run_flap()
-    print(res.summary())
-    return res
+    return _ran(run_flap)
 
 
 def test_piston_wavelength(piston):
@@ -110,16 +111,12 @@ def test_forcing_zone_height(forcing):
 
 @pytest.fixture(scope="module")
 def solitary():
-    res = run_solitary()
-    print(res.summary())
-    return res
+    return _ran(run_solitary)
 
 
 @pytest.fixture(scope="module")
 def focused():
-    res = run_focused()
-    print(res.summary())
-    return res
+    return _ran(run_focused)
 
 
 def test_solitary_celerity(solitary):
