@@ -220,8 +220,7 @@ def write_lava_slope(path: Path) -> None:
         "# (x = 0 ... 64 m), node spacing 0.5 m;\n"
         "# z = 2 + tan(10 deg) 2 ln(1 + exp((32 - x) / 2)) + 2 (y/8)^2\n"
     )
-    rows = "\n".join(",".join(f"{v:.5f}" for v in row) for row in z)
-    path.write_text(header + rows + "\n")
+    _write_grid(path, header, z)
 
 
 # --- the coast of cases/tsunami_coast_3d.yaml ------------------------------------------
@@ -251,8 +250,7 @@ def write_coast(path: Path) -> None:
         "# z = 0.2 + 0.04 ln(1 + exp((x - 3) / 0.2))\n"
         "#     - 0.1 exp(-((y - 0.5) / 0.25)^2) clip((x - 3) / 2.5, 0, 1)\n"
     )
-    rows = "\n".join(",".join(f"{v:.5f}" for v in row) for row in z)
-    path.write_text(header + rows + "\n")
+    _write_grid(path, header, z)
 
 
 # --- the ground motion of cases/koyna_dam_2d.yaml --------------------------------------
@@ -359,6 +357,12 @@ def write_binary_stl(path: Path, tris: np.ndarray, name: str) -> None:
         f.write(data.tobytes())
 
 
+def _write_grid(path: Path, header: str, heights: np.ndarray) -> None:
+    """A heightmap CSV: the ``#`` comment ``header``, then one row of heights [m] per y."""
+    rows = "\n".join(",".join(f"{v:.5f}" for v in row) for row in heights)
+    path.write_text(header + rows + "\n")
+
+
 def write_terrain(path: Path) -> None:
     """CSV grid of terrain heights, rows of constant y (row 0 at y = -0.8 m)."""
     xx, yy = np.meshgrid(TERRAIN_X, TERRAIN_Y)
@@ -371,8 +375,7 @@ def write_terrain(path: Path) -> None:
         "#     + 0.18 exp(-((x-1.6)^2 + (y-0.25)^2) / (2 0.15^2))\n"
         "#     + 0.12 exp(-((x-2.4)^2 + (y+0.3)^2) / (2 0.12^2))\n"
     )
-    rows = "\n".join(",".join(f"{v:.5f}" for v in row) for row in z)
-    path.write_text(header + rows + "\n")
+    _write_grid(path, header, z)
 
 
 def main() -> None:

@@ -19,7 +19,7 @@ import numpy as np
 
 from sphcli.case.expressions import evaluate_value
 from sphcli.case.heat import thermal_materials
-from sphcli.case.loader import CaseError
+from sphcli.case.loader import case_error
 from sphcli.case.models import Case
 from sphcli.io.tables import check_covers, read_property_table
 from sphcli.physics.thermal import (
@@ -40,15 +40,11 @@ def heat_on(case: Case) -> bool:
     return bool(thermal_materials(case))
 
 
-def _error(case: Case, path: str, message: str) -> CaseError:
-    return CaseError(message, file=case.source_path, path=path)
-
-
 def _table(case: Case, path: str, spec, names: tuple[str, str], positive: bool = True):
     try:
         return read_property_table(case.resolve_path(spec.file), names, positive=positive)
     except ValueError as exc:
-        raise _error(case, path, f"table {spec.file}: {exc}") from None
+        raise case_error(case, path, f"table {spec.file}: {exc}") from None
 
 
 def _start_temperatures(case: Case) -> dict[str, list[tuple[str, object]]]:
@@ -77,7 +73,7 @@ def _check_cover(case: Case, path: str, x: np.ndarray, starts) -> None:
         try:
             check_covers(x, value, f"{where} =")
         except ValueError as exc:
-            raise _error(case, path, str(exc)) from None
+            raise case_error(case, path, str(exc)) from None
 
 
 def _property(case: Case, path: str, value, label: str, starts):
@@ -127,7 +123,7 @@ def heat_config(case: Case, names: list[str]) -> HeatConfig:
                 if np.any((fs_spec[1] < 0.0) | (fs_spec[1] > 1.0)) or np.any(
                     np.diff(fs_spec[1]) > 0
                 ):
-                    raise _error(
+                    raise case_error(
                         case,
                         path,
                         f"table {pc.solid_fraction.file}: the solid fraction must lie"
@@ -214,7 +210,7 @@ def initial_fluid_heat(case: Case, config: SolverConfig, fluid: ParticleSet) -> 
         temperature = evaluate_value(value, t=0.0, **coords) * np.ones(len(sel))
         if not np.all(np.isfinite(temperature) & (temperature > 0.0)):
             bad = temperature[~(np.isfinite(temperature) & (temperature > 0.0))][0]
-            raise _error(
+            raise case_error(
                 case, path, f"initial temperature must be finite and > 0 K (given: {bad:g})"
             )
         _check_expression_cover(case, body.material, path, temperature)
@@ -247,7 +243,7 @@ def _check_expression_cover(case: Case, name: str, path: str, temperature: np.nd
         try:
             check_covers(x, temperature, f"{path}: initial temperature")
         except ValueError as exc:
-            raise _error(case, table_path, str(exc)) from None
+            raise case_error(case, table_path, str(exc)) from None
 
 
 def initial_wall_heat(case: Case, config: SolverConfig, wall: ParticleSet) -> None:

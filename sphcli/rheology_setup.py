@@ -11,7 +11,7 @@ here (io/tables.py).
 from functools import partial
 
 from sphcli.case.heat import has_viscosity_law
-from sphcli.case.loader import CaseError
+from sphcli.case.loader import case_error
 from sphcli.case.models import Case
 from sphcli.heat_setup import heat_on
 from sphcli.io.tables import read_property_table
@@ -38,9 +38,7 @@ def _law_spec(case: Case, name: str, mat) -> dict | float:
                     positive=True,
                 )
             except ValueError as exc:
-                raise CaseError(
-                    f"table {law.file}: {exc}", file=case.source_path, path=path
-                ) from None
+                raise case_error(case, path, f"table {law.file}: {exc}") from None
             spec.pop("file")
             spec.update(temperature=t, viscosity=mu)
     pc = getattr(mat, "phase_change", None)
@@ -63,9 +61,7 @@ def add_rheology_module(case: Case, config: SolverConfig) -> None:
             build_viscosity_table([spec], heat=heat)
         except ValueError as exc:
             message = str(exc).replace("viscosity of material 0", f"material {name!r}")
-            raise CaseError(
-                message, file=case.source_path, path=f"materials.{name}.viscosity"
-            ) from None
+            raise case_error(case, f"materials.{name}.viscosity", message) from None
     table = build_viscosity_table(specs, heat=heat)
     config.rheology = table
     config.extra_modules.append(partial(RheologyModule, table))

@@ -16,7 +16,7 @@ import logging
 
 import numpy as np
 
-from sphcli.case.loader import CaseError
+from sphcli.case.loader import case_error
 from sphcli.case.models import Case
 from sphcli.case.moorings import mooring_line
 from sphcli.geometry.shapes import GeometryError, build_shape
@@ -39,10 +39,6 @@ def free_rigid_bodies(case: Case) -> list[int]:
     return [i for i, b in enumerate(case.bodies) if b.role == "rigid" and b.motion is None]
 
 
-def _error(case: Case, path: str, message: str) -> CaseError:
-    return CaseError(message, file=case.source_path, path=path)
-
-
 def _rotation(case: Case, index: int, fixed: list[str]) -> tuple[str, np.ndarray]:
     """(``free`` | ``axis`` | ``fixed``, axis) of a body's rotation constraints."""
     path = f"bodies[{index}].constraints.fixed"
@@ -51,12 +47,14 @@ def _rotation(case: Case, index: int, fixed: list[str]) -> tuple[str, np.ndarray
     held = [ROTATIONS[k] for k in fixed if k in ROTATIONS]
     if case.dimensions == 2:
         if held:
-            raise _error(case, path, f"a 2D body turns about z only: hold 'rotation', not {fixed}")
+            raise case_error(
+                case, path, f"a 2D body turns about z only: hold 'rotation', not {fixed}"
+            )
         return "axis", np.array([0.0, 0.0, 1.0])
     if not held:
         return "free", np.zeros(3)
     if len(held) == 1:
-        raise _error(
+        raise case_error(
             case,
             path,
             f"holding one rotation axis ({fixed}) leaves two free, which is not supported:"
@@ -78,11 +76,11 @@ def rigid_body(case: Case, index: int) -> RigidBody:
     try:
         shape = build_shape(body.shape, dim, case.base_dir)
     except GeometryError as exc:
-        raise _error(case, f"{path}.shape", str(exc)) from exc
+        raise case_error(case, f"{path}.shape", str(exc)) from exc
     fixed = body.constraints.fixed if body.constraints is not None else []
     for key in fixed:
         if key in TRANSLATIONS and TRANSLATIONS[key] >= dim:
-            raise _error(case, f"{path}.constraints.fixed", f"{key!r} is not an axis in 2D")
+            raise case_error(case, f"{path}.constraints.fixed", f"{key!r} is not an axis in 2D")
     density = body.density if body.density is not None else 1.0
     mass, center, inertia = mass_properties(shape, dim, case.particles.spacing, density)
     if body.mass is not None:
@@ -90,7 +88,7 @@ def rigid_body(case: Case, index: int) -> RigidBody:
         mass = body.mass
         if body.center_of_mass is not None:
             if len(body.center_of_mass) != dim:
-                raise _error(
+                raise case_error(
                     case,
                     f"{path}.center_of_mass",
                     f"needs {dim} components (given {len(body.center_of_mass)})",
@@ -104,7 +102,7 @@ def rigid_body(case: Case, index: int) -> RigidBody:
     if body.initial.velocity is not None:
         given = body.initial.velocity
         if not all(isinstance(v, float) for v in given) or len(given) != dim:
-            raise _error(
+            raise case_error(
                 case,
                 f"{path}.initial.velocity",
                 f"a rigid body starts with one velocity, that of its centre: {dim} numbers"
@@ -134,15 +132,17 @@ def _given_inertia(case: Case, path: str, given, shape_inertia: np.ndarray) -> n
     loc = f"{path}.inertia"
     if case.dimensions == 2:
         if not isinstance(given, float) or not given > 0.0:
-            raise _error(case, loc, f"in 2D the inertia is I_zz > 0 [kg m^2/m] (given {given})")
+            raise case_error(case, loc, f"in 2D the inertia is I_zz > 0 [kg m^2/m] (given {given})")
         out = shape_inertia.copy()
         out[2, 2] = given
         return out
     tensor = np.asarray(given, dtype=float)
     if tensor.shape != (3, 3):
-        raise _error(case, loc, f"in 3D the inertia is a 3x3 tensor (given {given})")
+        raise case_error(case, loc, f"in 3D the inertia is a 3x3 tensor (given {given})")
     if not np.allclose(tensor, tensor.T) or np.min(np.linalg.eigvalsh(tensor)) <= 0.0:
-        raise _error(case, loc, f"the inertia must be symmetric positive definite (given {given})")
+        raise case_error(
+            case, loc, f"the inertia must be symmetric positive definite (given {given})"
+        )
     return tensor
 
 

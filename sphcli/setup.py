@@ -22,7 +22,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from sphcli.case.expressions import evaluate_value
-from sphcli.case.loader import CaseError
+from sphcli.case.loader import case_error
 from sphcli.case.models import Case, VelocityTable
 from sphcli.case.solids import FILLED_ROLES, has_colour, has_solids
 from sphcli.geometry.lattice import (
@@ -72,10 +72,6 @@ def _pad3(vector) -> np.ndarray:
     out = np.zeros(3)
     out[: len(vector)] = vector
     return out
-
-
-def _case_error(case: Case, path: str, message: str) -> CaseError:
-    return CaseError(message, file=case.source_path, path=path)
 
 
 def material_table(case: Case) -> MaterialTable:
@@ -168,9 +164,7 @@ def _motion(case: Case, index: int, m, panel: float, path: str) -> WallMotion:
         try:
             times, acc = parse_ground_motion(text, case.dimensions)
         except ValueError as exc:
-            raise _case_error(
-                case, f"{path}.file", f"ground-motion table {m.file}: {exc}"
-            ) from None
+            raise case_error(case, f"{path}.file", f"ground-motion table {m.file}: {exc}") from None
         return WallMotion(
             index, "ground", signals=[GroundMotion(times, acc)], start=start, stop=stop
         )
@@ -179,7 +173,7 @@ def _motion(case: Case, index: int, m, panel: float, path: str) -> WallMotion:
         try:
             times, positions, angles = parse_motion_table(text, case.dimensions)
         except ValueError as exc:
-            raise _case_error(case, f"{path}.file", f"motion table {m.file}: {exc}") from None
+            raise case_error(case, f"{path}.file", f"motion table {m.file}: {exc}") from None
         return WallMotion(
             index,
             "table",
@@ -191,7 +185,7 @@ def _motion(case: Case, index: int, m, panel: float, path: str) -> WallMotion:
         )
     if m.type == "wave_paddle":
         return _wave_paddle(case, index, m, path, start, stop)
-    raise _case_error(case, f"{path}.type", f"motion type {m.type!r} is not implemented yet")
+    raise case_error(case, f"{path}.type", f"motion type {m.type!r} is not implemented yet")
 
 
 def _wave_paddle(case: Case, index: int, m, path: str, start: float, stop: float) -> WallMotion:
@@ -203,14 +197,14 @@ def _wave_paddle(case: Case, index: int, m, path: str, start: float, stop: float
     g = _pad3(case.gravity)
     g_abs = float(np.linalg.norm(g))
     if g_abs == 0.0:
-        raise _case_error(
+        raise case_error(
             case, f"{path}.type", "a wave_paddle needs gravity (the case's gravity is zero)"
         )
     up = -g / g_abs
     e = _pad3(m.direction)
     e /= np.linalg.norm(e)
     if abs(float(e @ up)) > 1e-9:
-        raise _case_error(
+        raise case_error(
             case,
             f"{path}.direction",
             "the wave direction must be horizontal (normal to gravity); it is"
@@ -243,7 +237,7 @@ def _wave_paddle(case: Case, index: int, m, path: str, start: float, stop: float
     if m.axis is not None:
         given = _pad3(m.axis) / np.linalg.norm(m.axis)
         if abs(float(given @ axis)) < 1.0 - 1e-9:
-            raise _case_error(
+            raise case_error(
                 case,
                 f"{path}.axis",
                 "the hinge axis of a flap must be horizontal and normal to the wave"
@@ -266,7 +260,7 @@ def _check_periodic(case: Case, support: float) -> None:
     for d, periodic in enumerate(case.domain.periodic):
         length = case.domain.max[d] - case.domain.min[d]
         if periodic and length < 3.0 * support:
-            raise _case_error(
+            raise case_error(
                 case,
                 "domain.periodic",
                 f"periodic axis {'xyz'[d]} is {length:g} m long, shorter than three kernel "
@@ -280,9 +274,9 @@ def _read_table_text(case: Case, path: str, name: str, what: str) -> str:
     try:
         return file.read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise _case_error(case, path, f"file not found: {file}") from None
+        raise case_error(case, path, f"file not found: {file}") from None
     except (OSError, UnicodeDecodeError) as exc:
-        raise _case_error(case, path, f"cannot read the {what} {name}: {exc}") from None
+        raise case_error(case, path, f"cannot read the {what} {name}: {exc}") from None
 
 
 def _velocity_table(case: Case, index: int, name: str):
@@ -294,7 +288,7 @@ def _velocity_table(case: Case, index: int, name: str):
     try:
         data = parse_time_table(text, columns, origin="the start of the run")
     except ValueError as exc:
-        raise _case_error(case, path, f"velocity table {name}: {exc}") from None
+        raise case_error(case, path, f"velocity table {name}: {exc}") from None
     times, values = data[:, 0], np.ascontiguousarray(data[:, 1:])
 
     def velocity(t):
@@ -327,7 +321,7 @@ def _inlet_sources(case: Case, mats: MaterialTable, support: float) -> list[Inle
         grid = np.meshgrid(*ranges, indexing="ij")
         points = np.stack([g.ravel() for g in grid], axis=1)
         if not len(points):
-            raise _case_error(
+            raise case_error(
                 case,
                 f"inlets[{i}].shape",
                 f"inlet {inlet.name!r} holds no lattice point at spacing {dx:g} m",
@@ -452,14 +446,14 @@ def _shape(case: Case, index: int, body):
     try:
         return build_shape(body.shape, case.dimensions, case.base_dir)
     except GeometryError as exc:
-        raise _case_error(case, f"bodies[{index}].shape", str(exc)) from exc
+        raise case_error(case, f"bodies[{index}].shape", str(exc)) from exc
 
 
 def _unsupported(case: Case) -> None:
     free = free_rigid_bodies(case)
     solids = [i for i, b in enumerate(case.bodies) if b.role == "solid"]
     if free and solids:
-        raise _case_error(
+        raise case_error(
             case,
             f"bodies[{free[0]}].role",
             "free rigid bodies and solid bodies in one case are not supported yet (a solid"
@@ -511,9 +505,9 @@ def build_walls(case: Case, config: SolverConfig, shapes: dict | None = None) ->
                 body.open_faces,
             )
         except GeometryError as exc:
-            raise _case_error(case, f"bodies[{i}]", str(exc)) from exc
+            raise case_error(case, f"bodies[{i}]", str(exc)) from exc
         if not len(pts):
-            raise _case_error(
+            raise case_error(
                 case,
                 f"bodies[{i}].shape",
                 f"wall body {body.name!r} holds no particle at spacing {dx:g} m",
@@ -581,7 +575,7 @@ def fill_bodies(
             pts = pts[remove_close(pts, wall["x"], 0.5 * dx)]
         bodies = [(j, p[~shape.contains(p)]) for j, p in bodies]
         if not len(pts):
-            raise _case_error(
+            raise case_error(
                 case,
                 f"bodies[{i}].shape",
                 f"{body.role} body {body.name!r} holds no particle at spacing {dx:g} m (the"
@@ -659,7 +653,7 @@ def _initial_colour(case: Case, sets: list[ParticleSet]) -> None:
             coords = {name: pts[:, d] for d, name in enumerate("xyz"[: case.dimensions])}
             colour = evaluate_value(body.initial.colour, t=0.0, **coords) * np.ones(len(sel))
             if not np.all(np.isfinite(colour)):
-                raise _case_error(
+                raise case_error(
                     case,
                     f"bodies[{i}].initial.colour",
                     "initial colour is not finite at some particle (check the expression)",
@@ -700,7 +694,7 @@ def _pressure_density(
     base = 1.0 + (pressure - m.p_background[mat]) / m.b_coef[mat]
     if len(pts) and not np.all(np.isfinite(base) & (base > 0.0)):
         lowest = float(np.nanmin(pressure)) if np.any(np.isfinite(pressure)) else float("nan")
-        raise _case_error(
+        raise case_error(
             case,
             f"bodies[{index}].initial.pressure",
             f"initial pressure {lowest:g} Pa is not finite or lies below the equation of "

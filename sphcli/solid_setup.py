@@ -33,7 +33,7 @@ from functools import partial
 import numpy as np
 
 from sphcli.case.expressions import evaluate_value
-from sphcli.case.loader import CaseError
+from sphcli.case.loader import case_error
 from sphcli.case.models import Case
 from sphcli.case.solids import has_damage, has_solids
 from sphcli.geometry.shapes import GeometryError, build_shape
@@ -57,10 +57,6 @@ SOLID_SETUP_FIELDS = (
     FieldSpec("piece", dtype=np.int64),
     FieldSpec("deviatoric_stress", tensor=True, unit="Pa"),
 )
-
-
-def _error(case: Case, path: str, message: str) -> CaseError:
-    return CaseError(message, file=case.source_path, path=path)
 
 
 def solid_materials(case: Case, names: list[str]) -> SolidMaterials:
@@ -212,11 +208,11 @@ def add_solid_fields(case: Case, solid: ParticleSet) -> None:
             try:
                 shape = build_shape(group.region, case.dimensions, case.base_dir)
             except GeometryError as exc:
-                raise _error(case, path, str(exc)) from exc
+                raise case_error(case, path, str(exc)) from exc
             sel &= shape.contains(solid["x"])
             if not sel.any():
                 name = case.bodies[group.body].name
-                raise _error(
+                raise case_error(
                     case,
                     path,
                     f"the region holds no particle of body {name!r} (at spacing"
@@ -243,7 +239,7 @@ def _initial_damage(case: Case, solid: ParticleSet) -> None:
         if not np.all((damage >= 0.0) & (damage <= 1.0)):
             found = damage[~np.isnan(damage)]
             span = f"ranges from {found.min():g} to {found.max():g}" if len(found) else "is NaN"
-            raise _error(
+            raise case_error(
                 case,
                 f"bodies[{i}].initial.damage",
                 f"initial damage must lie in [0, 1] at every particle; {value!r}"

@@ -11,7 +11,7 @@ from functools import partial
 
 import numpy as np
 
-from sphcli.case.loader import CaseError
+from sphcli.case.loader import case_error
 from sphcli.case.models import Case
 from sphcli.geometry.shapes import GeometryError, build_shape
 from sphcli.physics.damping import DampingModule, Zone, zone_extent, zone_particles
@@ -21,8 +21,26 @@ from sphcli.solver.motion import wave_number
 from sphcli.solver.state import ParticleSet
 
 
-def _error(case: Case, path: str, message: str) -> CaseError:
-    return CaseError(message, file=case.source_path, path=path)
+def _zone_frame(case: Case, path: str, zone, kind: str):
+    """(shape, lo, hi, e, a, L) of a damping or wave zone: its region's shape and
+    bounding box, the unit direction e and the box's near end a and length L along it
+    (physics/damping.zone_extent); a case error where the region is bad or has no
+    finite extent along e."""
+    try:
+        shape = build_shape(zone.region, case.dimensions, case.base_dir)
+    except GeometryError as exc:
+        raise case_error(case, f"{path}.region", str(exc)) from exc
+    lo, hi = (np.asarray(b, dtype=float) for b in shape.bounds())
+    e = np.asarray(zone.direction, dtype=float)
+    e /= np.linalg.norm(e)
+    start, length = zone_extent(lo, hi, e)
+    if not (math.isfinite(length) and length > 0.0):
+        raise case_error(
+            case,
+            f"{path}.region",
+            f"{kind} zone {zone.name!r} has no finite extent along its direction",
+        )
+    return shape, lo, hi, e, start, length
 
 
 def damping_zones(case: Case) -> list[Zone]:
@@ -30,21 +48,7 @@ def damping_zones(case: Case) -> list[Zone]:
     along its direction is that of its region's bounding box."""
     zones = []
     for i, z in enumerate(case.damping_zones):
-        path = f"damping_zones[{i}]"
-        try:
-            shape = build_shape(z.region, case.dimensions, case.base_dir)
-        except GeometryError as exc:
-            raise _error(case, f"{path}.region", str(exc)) from exc
-        lo, hi = (np.asarray(b, dtype=float) for b in shape.bounds())
-        e = np.asarray(z.direction, dtype=float)
-        e /= np.linalg.norm(e)
-        start, length = zone_extent(lo, hi, e)
-        if not (math.isfinite(length) and length > 0.0):
-            raise _error(
-                case,
-                f"{path}.region",
-                f"damping zone {z.name!r} has no finite extent along its direction",
-            )
+        shape, lo, hi, e, start, length = _zone_frame(case, f"damping_zones[{i}]", z, "damping")
         zones.append(Zone(z.name, shape, lo, hi, e, start, length, z.strength))
     return zones
 
@@ -65,27 +69,14 @@ def wave_zones(case: Case) -> list[ForcingZone]:
     for i, z in enumerate(case.wave_zones):
         path = f"wave_zones[{i}]"
         if g_abs == 0.0:
-            raise _error(case, path, "a wave zone needs gravity (the case's is zero)")
-        try:
-            shape = build_shape(z.region, case.dimensions, case.base_dir)
-        except GeometryError as exc:
-            raise _error(case, f"{path}.region", str(exc)) from exc
-        lo, hi = (np.asarray(b, dtype=float) for b in shape.bounds())
+            raise case_error(case, path, "a wave zone needs gravity (the case's is zero)")
+        shape, lo, hi, e, start, length = _zone_frame(case, path, z, "wave")
         up = -g / g_abs
-        e = np.asarray(z.direction, dtype=float)
-        e /= np.linalg.norm(e)
         if abs(float(e @ up)) > 1e-9:
-            raise _error(
+            raise case_error(
                 case,
                 f"{path}.direction",
                 "the wave direction must be horizontal (normal to gravity)",
-            )
-        start, length = zone_extent(lo, hi, e)
-        if not (math.isfinite(length) and length > 0.0):
-            raise _error(
-                case,
-                f"{path}.region",
-                f"wave zone {z.name!r} has no finite extent along its direction",
             )
         omega = 2.0 * math.pi / z.period
         ramp = 2.0 * z.period if z.ramp is None else z.ramp
@@ -131,7 +122,7 @@ def check_zones(case: Case, fluid: ParticleSet) -> None:
     ):
         for i, zone in enumerate(zones):
             if not len(zone_particles(zone, fluid["x"])):
-                raise _error(
+                raise case_error(
                     case,
                     f"{key}[{i}].region",
                     f"{what} {zone.name!r} holds no fluid particle at t = 0 (it lies"

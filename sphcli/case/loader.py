@@ -117,6 +117,12 @@ class CaseError(Exception):
         return "\n".join(lines)
 
 
+def case_error(case, path: str, message: str) -> CaseError:
+    """A ``CaseError`` of ``message`` at the key ``path`` of a validated ``case``, naming
+    its file: the form every set-up step (setup.py and the physics' *_setup.py) raises."""
+    return CaseError(message, file=case.source_path, path=path)
+
+
 # ---------------------------------------------------------------------------- YAML
 
 

@@ -111,9 +111,13 @@ def _data_array(name: str, data: np.ndarray) -> list[bytes]:
 
 
 COUNTER_PREFIX = "counter:"
-#: field data of the rigid bodies' state rows (physics/rigid.py) and of the moorings'
-#: tensions (physics/mooring.py), by their keys in ``state.extra``
-BODY_FIELD_DATA = {"RIGID_BODIES": "rigid", "MOORING_TENSIONS": "mooring_tensions"}
+#: field data name -> (key in ``state.extra``, key in the ``_rigid`` entry read back): the
+#: rigid bodies' state rows (physics/rigid.py) and the moorings' tensions
+#: (physics/mooring.py)
+BODY_FIELD_DATA = {
+    "RIGID_BODIES": ("rigid", "state"),
+    "MOORING_TENSIONS": ("mooring_tensions", "tensions"),
+}
 
 
 def write_vtu(
@@ -315,7 +319,7 @@ class FrameWriter:
             fields,
             float(state.time),
             state.counters,
-            {k: state.extra[e] for k, e in BODY_FIELD_DATA.items() if e in state.extra},
+            {k: state.extra[e] for k, (e, _) in BODY_FIELD_DATA.items() if e in state.extra},
         )
         os.replace(tmp, path)
         self.entries.append((float(state.time), f"frames/{filename}"))
@@ -367,10 +371,8 @@ def read_frame(path: str | os.PathLike) -> tuple[float, dict[str, np.ndarray]]:
     if counters:
         arrays["_counters"] = counters
     bodies = {
-        ("state" if key == "RIGID_BODIES" else "tensions"): np.atleast_2d(
-            np.asarray(mesh.field_data[key], dtype=float)
-        )
-        for key in BODY_FIELD_DATA
+        entry: np.atleast_2d(np.asarray(mesh.field_data[key], dtype=float))
+        for key, (_, entry) in BODY_FIELD_DATA.items()
         if key in mesh.field_data
     }
     if bodies:

@@ -75,6 +75,7 @@ from sphcli.physics.boundary import (
 )
 from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import PhysicsModule
+from sphcli.physics.mooring import MOORING_TENSIONS
 from sphcli.physics.pairs import cell_coords, neighbour_row
 
 #: columns of a body's row in ``state.extra["rigid"]``
@@ -430,6 +431,17 @@ class RigidModule(PhysicsModule):
         #: wall indices of each body's particles, and their offsets r_k at t = 0 (3D)
         self.members = [np.flatnonzero(wall["body"] == b.body) for b in bodies]
         self.index = np.concatenate(self.members) if bodies else np.zeros(0, dtype=np.int64)
+        ends = np.cumsum([len(m) for m in self.members])
+        #: each body's slice of ``index`` (and of the arrays aligned with it)
+        self.slices = [slice(e - len(m), e) for e, m in zip(ends, self.members, strict=True)]
+        #: the wall columns of the rigid particles that never change (the wall set is
+        #: neither reordered nor resized): mass, slip, method, depth, back
+        self._fixed_columns = tuple(
+            np.ascontiguousarray(wall[key][self.index])
+            for key in ("mass", "slip", "method", "depth", "back")
+        )
+        #: x - c of every wall particle (0 off the rigid bodies), for the contact pass
+        self._arm_all = np.zeros((len(wall), 3))
         x0 = np.zeros((len(wall), 3))
         x0[:, : self.dim] = wall["x0"]
         self.offsets = [x0[m] - b.center for m, b in zip(self.members, bodies, strict=True)]
@@ -484,13 +496,13 @@ class RigidModule(PhysicsModule):
         wall = st.wall
         dim = self.dim
         if len(st.fluid) and sim.wall_module is not None:
-            fluid_force = self.fluid_forces(sim)
-            for r, (members, arm) in enumerate(zip(self.members, arms, strict=True)):
-                f = np.zeros((len(members), 3))
-                f[:, :dim] = fluid_force[members]
+            fluid_force = np.zeros((len(self.index), 3))
+            fluid_force[:, :dim] = self.fluid_forces(sim)
+            for r, (part, arm) in enumerate(zip(self.slices, arms, strict=True)):
+                f = fluid_force[part]
                 force[r] += f.sum(axis=0)
                 torque[r] += np.cross(arm, f).sum(axis=0)
-        arm_all = np.zeros((len(wall), 3))
+        arm_all = self._arm_all
         for members, arm in zip(self.members, arms, strict=True):
             arm_all[members] = arm
         cfg = sim.config
@@ -527,19 +539,29 @@ class RigidModule(PhysicsModule):
         rows[:, TORQUE] = torque
 
     def fluid_forces(self, sim) -> np.ndarray:
-        """The fluid's force [N] on the rigid bodies' wall particles (zero elsewhere), from
-        the pressures and wall weights of this rate evaluation."""
+        """The fluid's force [N] on the rigid bodies' wall particles, in the order of
+        ``index``, from the pressures and wall weights of this rate evaluation."""
         cfg = sim.config
         fluid = sim.state.fluid
         wall = sim.state.wall
         idx = self.index
-        out = np.zeros((len(wall), cfg.dim))
-        sub = np.zeros((len(idx), cfg.dim))
-        wm = sim.wall_module
-        wall_consts, mats = wm._consts(sim)
+        mass, slip, method, depth, back = self._fixed_columns
+        out = np.zeros((len(idx), cfg.dim))
+        wall_consts, mats = sim.wall_module._consts(sim)
         wall_reaction(
             sim.axes,
-            tuple(np.ascontiguousarray(a[idx]) for a in wm._wall_tuple(wall, wall["p_over_rho2"])),
+            (
+                wall["x"][idx],
+                wall["v"][idx],
+                wall["rho"][idx],
+                wall["p_over_rho2"][idx],
+                mass,
+                slip,
+                method,
+                wall["normal"][idx],
+                depth,
+                back,
+            ),
             (
                 fluid["x"],
                 fluid["v"],
@@ -556,9 +578,8 @@ class RigidModule(PhysicsModule):
             mats,
             cfg.scheme,
             sim.fluid_module.particle_viscosity(fluid),
-            sub,
+            out,
         )
-        out[idx] = sub
         return out
 
     # --- integration ----------------------------------------------------------
@@ -644,8 +665,6 @@ class MooredBodies:
         self.time = 0.0
 
     def restore(self, state) -> None:
-        from sphcli.physics.mooring import MOORING_TENSIONS
-
         if "mooring_time" in state.extra:
             self.lines.load(state.extra)
             self.time = float(state.extra["mooring_time"][0])
@@ -656,8 +675,6 @@ class MooredBodies:
         state.extra["mooring_time"] = np.array([self.time])
 
     def loads(self, state, rows: np.ndarray, time: float):
-        from sphcli.physics.mooring import MOORING_TENSIONS
-
         dim = state.dim
         nlines = len(self.rows)
         arm = np.zeros((nlines, 3))
