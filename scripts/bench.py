@@ -1,7 +1,7 @@
 #!/usr/bin/env python
 """Benchmarks of the sphcli solver (issue 5), against the yardstick of the same run.
 
-usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,h,r,b,c,s,d,f] [--json FILE]
+usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,m,h,r,b,c,g,s,d,f] [--json FILE]
                                [--stability] [--no-startup] [--no-tts] [--loop-seconds S]
 
 Cases
@@ -9,6 +9,8 @@ Cases
      at the top, dx = 0.01 (23,618 particles: 20,000 fluid, 3,618 wall in 3 layers),
      Wendland C2, h = 1.3 dx, c_s = 10 sqrt(2 g H) = 62.64 m/s, artificial viscosity
      0.1, no physical viscosity, symplectic integrator (one force evaluation per step)
+  m  case a on mDBC walls (physics/boundary.py ``mdbc``): its step cost against case
+     a's is the cost of the ghost-node density
   h  case a with heat on: the column at 350 K, the tank's walls held at 300 K; its
      step cost against case a's is the cost of the heat module (target: at most 1.3)
   b  3D SPHERIC benchmark 2 (Kleefsman et al. 2005): tank 3.22 x 1.0 x 1.0 m (open top),
@@ -19,6 +21,10 @@ Cases
      block against the -x wall, at about 30k, 300k and 1M particles (dx = 0.032,
      0.013, 0.0085: 31,480, 314,191, 1,004,996); bytes per particle from the peak-RSS
      difference of the two largest sizes
+  g  case c with 10^4 glass grains of 5 mm in the upper half of the water block
+     (physics/grains.py), dx = 0.0169 (about 10^5 fluid particles): the grain coupling
+     phase (sampling the fluid at the grains, drag and buoyancy, the reaction on the
+     fluid) against the rest of the step (target: at most 0.30)
   s  3D elastoplastic solid: a 0.12 m steel cube (E = 200 GPa, nu = 0.3, yield 250 MPa,
      H = 1 GPa) spinning, shearing and compressing (v = (50 y', -50 x' + 20 z', -100 z')
      about its centre, 1/s), no walls, no gravity; dx = 0.004 (27,000 particles). Its
@@ -34,7 +40,8 @@ Cases
   f  case s as water (c_s = 20 m/s, mu = 1e-3, v = (y', -x', 0)): the fluid pass of the
      same 3D lattice
   quick sizes: a at dx = 0.02 (6,818), b at dx = 0.038 (39,200), c at 30k and 100k,
-     r at dx = 0.02 (7,022), s, d and f at dx = 0.006 (8,000)
+     g at 30k (with 10^4 grains), r at dx = 0.02 (7,022), s, d and f at dx = 0.006
+     (8,000)
 
 Every measurement runs in a fresh subprocess (this script with ``--child``): the case
 is built, a few warm-up steps compile (or load from the numba cache) the kernels, then
@@ -96,6 +103,7 @@ PHASES = (
     "solid",
     "damage",
     "rigid",
+    "grains",
     "integrate",
     "reorder",
 )
@@ -108,7 +116,8 @@ PHASE_LABELS = {
     "solid": "solids (stress, contact)",
     "damage": "damage (flaws, growth)",
     "rigid": "rigid bodies (forces, contact)",
-    "integrate": "integration",
+    "grains": "grain coupling (sample, drag, reaction)",
+    "integrate": "integration (with the grains' sub-steps)",
     "reorder": "reorder",
     "other": "other (dt, exits, python)",
 }
@@ -171,6 +180,15 @@ def case_h(dx: float, end: float = 2.0) -> dict:
     data["materials"]["water"]["thermal"] = {"conductivity": 0.6, "specific_heat": 4180.0}
     data["bodies"][0]["initial"]["temperature"] = 350.0
     data["bodies"][1]["thermal"] = {"temperature": 300.0}
+    return data
+
+
+def case_m(dx: float, end: float = 2.0) -> dict:
+    """Case a on mDBC walls; against case a it gives the cost of mDBC."""
+    data = case_a(dx, end)
+    data["name"] = "bench_dam_break_2d_mdbc"
+    data["description"] = "benchmark case m: case a on mDBC walls"
+    data["bodies"][1]["boundary"]["method"] = "mdbc"
     return data
 
 
@@ -268,6 +286,36 @@ def case_c(dx: float, end: float = 1.0) -> dict:
     }
 
 
+def case_g(dx: float, end: float = 1.0, grains: int = 10_000) -> dict:
+    """Case c with ``grains`` glass grains of 5 mm (E = 1e7 Pa) at random in the water
+    block's upper half: the coupled step (physics/dispersed.py, the ``grains`` phase:
+    sampling, drag and reaction) against the rest of the step (the fluid's, and the
+    grains' own sub-steps, which run in ``integrate``)."""
+    data = case_c(dx, end)
+    data["name"] = "bench_tank_3d_grains"
+    data["description"] = "benchmark case g: case c with grains"
+    data["materials"]["glass"] = {
+        "type": "grain",
+        "density": 2500.0,
+        "youngs_modulus": 1.0e7,
+        "poisson_ratio": 0.3,
+        "restitution": 0.5,
+        "friction": 0.3,
+    }
+    data["bodies"].append(
+        {
+            "name": "grains",
+            "role": "grains",
+            "material": "glass",
+            "shape": {"type": "box", "min": [0.0, 0.0, 0.4], "max": [0.6, 1.0, 0.8]},
+            "count": grains,
+            "diameter": 0.005,
+            "seed": 1,
+        }
+    )
+    return data
+
+
 def _cube(dx: float, end: float, material: dict, velocity: list[str]) -> dict:
     """A 0.12 m cube of ``material`` moving with ``velocity`` about its centre, alone."""
     return {
@@ -324,20 +372,24 @@ def case_f(dx: float, end: float = 1.0) -> dict:
 
 CASE_BUILDERS = {
     "a": case_a,
+    "m": case_m,
     "h": case_h,
     "r": case_r,
     "b": case_b,
     "c": case_c,
+    "g": case_g,
     "s": case_s,
     "d": case_d,
     "f": case_f,
 }
 CASE_TITLES = {
     "a": "2D dam break (PySPH)",
+    "m": "2D dam break on mDBC walls",
     "h": "2D dam break with heat",
     "r": "2D dam break with a floating box",
     "b": "3D SPHERIC bm 2",
     "c": "3D tank (scaling)",
+    "g": "3D tank with 10^4 grains (coupling)",
     "s": "3D elastoplastic cube",
     "d": "3D damaged cube (case s, brittle)",
     "f": "3D fluid cube (case s as water)",
@@ -348,6 +400,7 @@ CASE_TITLES = {
 SIZES = {
     "full": {
         "a": [("a", "dx=0.01", 0.01, 23_618)],
+        "m": [("m", "dx=0.01", 0.01, 23_618)],
         "h": [("h", "dx=0.01", 0.01, 23_618)],
         "r": [("r", "dx=0.01", 0.01, 24_062)],
         "b": [("b", "~300k", 0.016, 309_595)],
@@ -356,16 +409,19 @@ SIZES = {
             ("c", "~300k", 0.013, 314_191),
             ("c", "~1M", 0.0085, 1_004_996),
         ],
+        "g": [("g", "1e5 fluid, 1e4 grains", 0.0169, 130_000)],
         "s": [("s", "dx=0.004", 0.004, 27_000)],
         "d": [("d", "dx=0.004", 0.004, 27_000)],
         "f": [("f", "dx=0.004", 0.004, 27_000)],
     },
     "quick": {
         "a": [("a", "dx=0.02", 0.02, 6_818)],
+        "m": [("m", "dx=0.02", 0.02, 6_818)],
         "h": [("h", "dx=0.02", 0.02, 6_818)],
         "r": [("r", "dx=0.02", 0.02, 7_022)],
         "b": [("b", "~40k", 0.038, 39_200)],
         "c": [("c", "~30k", 0.032, 31_480), ("c", "~100k", 0.02, 101_208)],
+        "g": [("g", "~30k", 0.032, 31_480)],
         "s": [("s", "dx=0.006", 0.006, 8_000)],
         "d": [("d", "dx=0.006", 0.006, 8_000)],
         "f": [("f", "dx=0.006", 0.006, 8_000)],
@@ -1175,6 +1231,11 @@ def analyse(result: dict, max_threads: int) -> None:
     if ra and rh and ra.get("particle_steps_per_second") and rh.get("particle_steps_per_second"):
         ratio = ra["particle_steps_per_second"] / rh["particle_steps_per_second"]
         target(f"h: step cost with heat / case a ({t} thr)", "<= 1.30", ratio, ratio <= 1.3, ".3f")
+    rg = rec("g", t)
+    if rg and rg.get("breakdown") and rg.get("loop_seconds"):
+        coupling = rg["breakdown"]["grains"]["seconds"]
+        share = coupling / max(rg["loop_seconds"] - coupling, 1e-300)
+        target(f"g: grain coupling / rest of the step ({t} thr)", "<= 0.30", share, share <= 0.3)
     tts = result.get("time_to_solution")
     if tts and tts.get("wall_seconds") is not None:
         target(
@@ -1345,7 +1406,9 @@ def main(argv: list[str] | None = None) -> int:
         help="thread counts, comma-separated (default 1,2); a single N means 1,N",
     )
     ap.add_argument(
-        "--cases", default="a,h,r,b,c,s,d,f", help="cases to run, comma-separated (a,h,r,b,c,s,d,f)"
+        "--cases",
+        default="a,m,h,r,b,c,g,s,d,f",
+        help="cases to run, comma-separated (a,m,h,r,b,c,g,s,d,f)",
     )
     ap.add_argument("--json", type=Path, help="write the records and derived numbers here")
     ap.add_argument("--stability", action="store_true", help="also run case a to t = 2 s")
@@ -1407,7 +1470,7 @@ def main(argv: list[str] | None = None) -> int:
     for case in cases:
         for key, label, dx, n_est in SIZES[mode][case]:
             spec = {"case": key, "dx": dx}
-            dim = 2 if key in ("a", "h", "r") else 3
+            dim = 2 if key in ("a", "m", "h", "r") else 3
             for t in threads:
                 log(f"case {key} {label} (dx={dx}), {t} thread(s) ...")
                 # yardstick before and after (drift on a shared machine), ours between

@@ -4,12 +4,15 @@
     python scripts/validate.py [--quick] [--only NAME[,NAME...]] [--out DIR]
 
 Benchmarks (tests/validation/<folder>, runners in tests/validation/validation_bench.py):
-hydrostatic_2d, hydrostatic_3d, poiseuille, couette, taylor_green, dam_break,
+hydrostatic_2d, hydrostatic_3d (dynamic-particle walls), hydrostatic_2d_mdbc,
+hydrostatic_3d_mdbc, inlet_channel (mDBC walls), poiseuille, couette, taylor_green, dam_break,
 dam_break_fine, spheric2, conservation; heat and rheology (heat_bench.py,
 rheology_bench.py); solids (solid_bench.py): cantilever, cantilever_operator, rings,
 taylor_bar, elastic_gate; brittle damage (damage_bench.py): rod_fragments, compression;
 floating bodies and moorings (floating_bench.py): floating_draft, floating_heave,
 rise_and_sink, rigid_collision, tendon_in_air, tendon_in_water;
+grains (grains_bench.py): grain_settling, grain_impact, grain_periodic_momentum,
+grain_packed_bed;
 wave makers and damping zones (wave_bench.py): wave_piston, wave_flap, wave_forcing,
 wave_solitary, wave_focused.
 ``--quick`` runs the coarse resolutions of the default test suite (and SPHERIC 2 at
@@ -39,6 +42,7 @@ sys.path.insert(0, str(ROOT / "tests" / "validation"))
 import analytic  # noqa: E402
 import damage_bench as damage  # noqa: E402
 import floating_bench as floating  # noqa: E402
+import grains_bench as grains  # noqa: E402
 import heat_bench as heat  # noqa: E402
 import rheology_bench as rheo  # noqa: E402
 import solid_bench as solid  # noqa: E402
@@ -54,6 +58,18 @@ BENCHMARKS = {
     "hydrostatic_3d": (
         lambda: bench.run_hydrostatic(3, spacing=0.025),
         lambda: bench.run_hydrostatic(3),
+    ),
+    "hydrostatic_2d_mdbc": (
+        lambda: bench.run_hydrostatic(2, spacing=0.02, boundary="mdbc"),
+        lambda: bench.run_hydrostatic(2, boundary="mdbc"),
+    ),
+    "hydrostatic_3d_mdbc": (
+        lambda: bench.run_hydrostatic(3, spacing=0.025, boundary="mdbc"),
+        lambda: bench.run_hydrostatic(3, boundary="mdbc"),
+    ),
+    "inlet_channel": (
+        lambda: [bench.run_inlet_channel(0.01), bench.run_inlet_channel(0.005)],
+        lambda: bench.run_inlet_channel(0.01),
     ),
     "poiseuille": (lambda: bench.run_poiseuille(40), lambda: bench.run_poiseuille(20)),
     "couette": (lambda: bench.run_couette(40), lambda: bench.run_couette(20)),
@@ -198,6 +214,25 @@ BENCHMARKS = {
         lambda: [floating.run_tethered(0.02), floating.run_tethered(0.01)],
         lambda: floating.run_tethered(0.02),
     ),
+    # grains (issue 16): the settling sphere 1/4 and 1/3 of a spacing across
+    "grain_settling": (
+        lambda: [grains.run_settling(0.004), grains.run_settling(0.003)],
+        lambda: grains.run_settling(0.004),
+    ),
+    "grain_impact": (
+        lambda: [
+            grains.run_impact(e, law) for law in ("hertz_mindlin", "linear") for e in (0.5, 0.9)
+        ],
+        lambda: grains.run_impact(0.5),
+    ),
+    "grain_periodic_momentum": (
+        lambda: [
+            grains.run_periodic_momentum("predictor_corrector"),
+            grains.run_periodic_momentum("symplectic"),
+        ],
+        lambda: grains.run_periodic_momentum(),
+    ),
+    "grain_packed_bed": (lambda: grains.run_packed_bed(), lambda: grains.run_packed_bed()),
 }
 
 
@@ -493,6 +528,14 @@ def plot(res, path: Path) -> bool:
     elif b.startswith(("floating", "rising", "hanging", "tethered")):  # collision: no plot
         fig, ax = plt.subplots(figsize=(7, 4))
         _plot_floating(res, ax)
+    elif b == "grain_settling":
+        fig, ax = plt.subplots(figsize=(6, 4))
+        t, speed, ref = res.series["speed"]
+        ax.plot(t, speed, label="grain (SPH-DEM)")
+        ax.axhline(ref, color="k", ls="--", lw=0.8, label="Schiller-Naumann")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("settling speed [m/s]")
+        ax.legend(fontsize=7)
     elif res.series and any(k in res.series for k in ("T", "front", "u")):
         fig, ax = plt.subplots(figsize=(6, 4))
         _plot_profile(res, ax)

@@ -159,9 +159,21 @@ def validate(case_file, overrides):
     empty = []
     for i, body in enumerate(case.bodies):
         count = sum(int((ps["body"] == i).sum()) for ps in state.sets.values())
-        click.echo(f"  body {body.name:<16} {body.role:<6} {count:>10} particles")
+        if body.role == "grains":
+            count = int((state.extra["grain_body"] == i).sum())
+        noun = "grains" if body.role == "grains" else "particles"
+        click.echo(f"  body {body.name:<16} {body.role:<6} {count:>10} {noun}")
         if count == 0:
             empty.append(f"bodies[{i}] ({body.name})")
+    bubbles = sim.module("bubbles")
+    if bubbles is not None:
+        params = bubbles.system.params
+        rate = sum(e.rate for e in params.emitters)
+        sites = sum(len(site.areas) for site in params.sites)
+        click.echo(
+            f"  bubbles: {len(params.emitters)} emitters ({rate:g} bubbles/s), {sites}"
+            f" nucleation sites, drag {params.closure}"
+        )
     total = state.particle_count()
     nbytes = sum(a.nbytes for ps in state.sets.values() for a in ps.arrays.values())
     click.echo(f"  total {total} particles, state {nbytes / 2**20:.1f} MiB")

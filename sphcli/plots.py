@@ -7,8 +7,12 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.collections import EllipseCollection  # noqa: E402
 
-from sphcli.io.frames import list_frames, read_frame  # noqa: E402
+from sphcli.io.frames import POINT_SETS, list_frames, read_frame  # noqa: E402
+
+#: edge colour of each point set's circles in ``render_frames``
+POINT_SET_COLOURS = {"grains": "0.15", "bubbles": "white"}
 
 
 def plot_probe_csv(path: Path) -> Path:
@@ -39,7 +43,9 @@ def render_frames(
     """Scatter pictures of ``field``: 2D in the plane, 3D projected on x-z (with
     ``section`` = (y0, half width) [m] only the particles within the half width of the
     plane y = y0: a section); with ``window`` = (x min, x max, y min, y max) of the
-    picture's axes [m] only that part, with the particles drawn larger."""
+    picture's axes [m] only that part, with the particles drawn larger. The point sets
+    of a frame (grains, bubbles: io/frames.POINT_SETS) are drawn over it as circles of
+    their diameters (``_draw_point_sets``)."""
     frames = list_frames(run_dir)
     if times is not None:
         chosen = []
@@ -79,6 +85,7 @@ def render_frames(
         ax.scatter(x[~fluid, ix], x[~fluid, iy], s=size, c="0.6")
         sc = ax.scatter(x[fluid, ix], x[fluid, iy], s=2 * size, c=values[fluid], cmap="viridis")
         fig.colorbar(sc, ax=ax, label=field)
+        _draw_point_sets(ax, path, (ix, iy), None if dim == 2 else section)
         ax.set_aspect("equal")
         if window is not None:
             ax.set_xlim(window[0], window[1])
@@ -91,6 +98,36 @@ def render_frames(
         plt.close(fig)
         paths.append(out)
     return paths
+
+
+def _draw_point_sets(ax, path: Path, axes: tuple[int, int], section) -> None:
+    """The point sets written beside the particle frame ``path``
+    (``<name>_<set>_NNNNNN.vtu``) as unfilled circles of their ``diameter`` [m] in the
+    picture's plane; with ``section`` = (y0, half width) only the centres within it."""
+    prefix, index = path.stem.rsplit("_", 1)
+    for label in POINT_SETS:
+        other = path.with_name(f"{prefix}_{label}_{index}.vtu")
+        if not other.is_file():
+            continue
+        _, arrays = read_frame(other)
+        x, d = arrays["x"], arrays["diameter"]
+        if section is not None:
+            near = np.abs(x[:, 1] - section[0]) <= section[1]
+            x, d = x[near], d[near]
+        if not len(d):
+            continue
+        circles = EllipseCollection(
+            d,
+            d,
+            np.zeros(len(d)),
+            units="xy",
+            offsets=x[:, list(axes)],
+            offset_transform=ax.transData,
+            facecolors="none",
+            edgecolors=POINT_SET_COLOURS[label],
+            linewidths=0.6,
+        )
+        ax.add_collection(circles)
 
 
 def plot_sweep(output: Path, x_param: str | None, y_metric: str | None) -> Path:

@@ -21,8 +21,8 @@ from sphcli.solver.config import SolverConfig
 
 def _law_spec(case: Case, name: str, mat) -> dict | float:
     """The builder's spec of material ``name``: a number or a dict of the law's keys (a
-    solid material, which has no viscosity, is a zero Newtonian row)."""
-    if mat.type == "solid":
+    solid or grain material, which has no viscosity, is a zero Newtonian row)."""
+    if mat.type != "fluid":
         return 0.0
     law = mat.viscosity
     if isinstance(law, int | float):

@@ -21,6 +21,7 @@ import math
 import numpy as np
 from scipy.spatial import cKDTree
 
+from sphcli.bubble_setup import add_bubble_module, check_bubbles
 from sphcli.case.expressions import evaluate_value
 from sphcli.case.loader import case_error
 from sphcli.case.models import Case, VelocityTable
@@ -33,6 +34,7 @@ from sphcli.geometry.lattice import (
     wall_band,
 )
 from sphcli.geometry.shapes import GeometryError, build_shape
+from sphcli.grain_setup import add_grain_module, grain_bodies, place_grains
 from sphcli.heat_setup import (
     add_heat_module,
     initial_fluid_heat,
@@ -77,15 +79,15 @@ def _pad3(vector) -> np.ndarray:
 def material_table(case: Case) -> MaterialTable:
     """The fluid tables of every material of the case, indexed by material id.
 
-    A solid material (its constants are in solid_setup.solid_materials) keeps its row
-    with rho0 = its density and harmless fluid values: c_s = 0, gamma = 1, mu = 0,
-    P_b = 0 (so its Tait P0 is 0).
+    A solid material (its constants are in solid_setup.solid_materials) or a grain
+    material (physics/grains.py) keeps its row with rho0 = its density and harmless
+    fluid values: c_s = 0, gamma = 1, mu = 0, P_b = 0 (so its Tait P0 is 0).
     """
     names, rho0, c, gamma, mu, pb = [], [], [], [], [], []
     for name, mat in case.materials.items():
         names.append(name)
         rho0.append(mat.density)
-        if mat.type == "solid":
+        if mat.type != "fluid":
             c.append(0.0)
             gamma.append(1.0)
             mu.append(0.0)
@@ -439,6 +441,8 @@ def build_config(case: Case) -> SolverConfig:
     add_damping_module(case, config)
     add_wave_forcing_module(case, config)
     add_rigid_module(case, config)
+    add_grain_module(case, config)
+    add_bubble_module(case, config)
     return config
 
 
@@ -517,6 +521,12 @@ def build_walls(case: Case, config: SolverConfig, shapes: dict | None = None) ->
         # thin walls: particles with fluid behind them within the band are two-sided
         back = wall_back_depth(shape, pts, normals, body.fluid_side, layers * dx)
         mat = config.materials.index(_wall_material(case, body))
+        method = np.full(len(pts), BOUNDARY_METHODS[case.boundary_method(body)])
+        # an mDBC particle has one ghost node, on one side: a thin wall's two-sided
+        # particles stay dynamic (physics/boundary.py)
+        method[(method == BOUNDARY_METHODS["mdbc"]) & (back > 0.0)] = BOUNDARY_METHODS[
+            "dynamic_particles"
+        ]
         chunks.append(
             {
                 "x": pts,
@@ -526,7 +536,7 @@ def build_walls(case: Case, config: SolverConfig, shapes: dict | None = None) ->
                 "body": np.full(len(pts), i),
                 "material": np.full(len(pts), mat),
                 "slip": np.full(len(pts), 1 if body.slip == "free_slip" else 0),
-                "method": np.full(len(pts), BOUNDARY_METHODS[case.boundary_method(body)]),
+                "method": method,
             }
         )
     n = sum(len(c["x"]) for c in chunks)
@@ -756,7 +766,10 @@ def build_state(case: Case, config: SolverConfig) -> SimulationState:
     for ps in sets.values():
         ps["id"][:] = offset + np.arange(len(ps))
         offset += len(ps)
-    return SimulationState(case.dimensions, sets, counters={"next_id": offset})
+    state = SimulationState(case.dimensions, sets, counters={"next_id": offset})
+    place_grains(case, state)
+    check_bubbles(case, state)
+    return state
 
 
 def probe_context(case: Case, config: SolverConfig) -> ProbeContext:
@@ -772,6 +785,8 @@ def probe_context(case: Case, config: SolverConfig) -> ProbeContext:
         rigid_rows={body: row for row, body in enumerate(free_rigid_bodies(case))},
         mooring_rows={m.name: row for row, m in enumerate(case.moorings)},
         heat=config.heat is not None,
+        grains=bool(grain_bodies(case)),
+        bubbles=case.bubbles is not None,
         solid=config.solid.materials if config.solid is not None else None,
         solid_material_ids=frozenset(
             i

@@ -391,3 +391,42 @@ class FluidMaterial(CaseModel):
                 " viscosities (table_values) or give max"
             )
         return float(max(table_values))
+
+
+# ---------------------------------------------------------------------------- grains
+
+
+class GrainMaterial(CaseModel):
+    """The material of discrete grains (``role: grains`` bodies; physics/grains.py):
+    rigid spheres whose contacts follow a Hertz-Mindlin or a linear law."""
+
+    type: Literal["grain"] = Field(description="material model: grain (discrete elements)")
+    density: PositiveFloat = Field(description="grain density [kg/m^3]")
+    youngs_modulus: PositiveFloat = Field(
+        description="Young's modulus E [Pa] of the contact law (DEM practice often softens"
+        " it: the grain step is 20 % of the Rayleigh time, which scales as 1 / sqrt(E))"
+    )
+    poisson_ratio: float = Field(
+        ge=0.0, lt=0.5, allow_inf_nan=False, description="Poisson's ratio nu in [0, 0.5) [-]"
+    )
+    restitution: float = Field(
+        gt=0.0,
+        le=1.0,
+        allow_inf_nan=False,
+        description="coefficient of restitution e in (0, 1] [-] of a normal impact (the"
+        " damping is solved for it: the rebound is e at every speed)",
+    )
+    friction: NonNegativeFloat = Field(
+        default=0.0, description="Coulomb friction coefficient mu of contacts [-]; default 0"
+    )
+    rolling_friction: NonNegativeFloat = Field(
+        default=0.0,
+        description="rolling friction coefficient mu_r [-]: a torque mu_r R* F_n against"
+        " the relative rotation of a contact (real grains are not ideal spheres:"
+        " 0.01-0.1); default 0 (ideal spheres roll freely)",
+    )
+    contact: Literal["hertz_mindlin", "linear"] = Field(
+        default="hertz_mindlin",
+        description="contact law: hertz_mindlin (Hertz normal, Mindlin tangential spring"
+        " with Coulomb cap) or linear (spring-dashpot, k = 2 E* R*)",
+    )

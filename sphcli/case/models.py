@@ -26,7 +26,15 @@ import json
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import Field, PrivateAttr, ValidationInfo, field_validator, model_validator
+from pydantic import (
+    Field,
+    NonNegativeInt,
+    PositiveInt,
+    PrivateAttr,
+    ValidationInfo,
+    field_validator,
+    model_validator,
+)
 from pydantic_core import PydanticCustomError
 
 from sphcli.case.base import (
@@ -41,10 +49,11 @@ from sphcli.case.base import (
     Vector,
     did_you_mean,
 )
+from sphcli.case.bubbles import Bubbles, bubble_checks
 from sphcli.case.heat import THERMAL_FIELDS, WallThermal, heat_checks
 
 # the material models live in materials.py (re-exported here for existing imports)
-from sphcli.case.materials import FluidMaterial
+from sphcli.case.materials import FluidMaterial, GrainMaterial
 from sphcli.case.materials import TaitEOS as TaitEOS
 from sphcli.case.moorings import Mooring, mooring_checks
 from sphcli.case.solids import (
@@ -120,8 +129,10 @@ class Particles(CaseModel):
 
 # ---------------------------------------------------------------------------- materials
 
-# later material models (grain, ...) join this union
-Material = Annotated[Union[FluidMaterial, SolidMaterial], Field(discriminator="type")]  # noqa: UP007
+Material = Annotated[
+    Union[FluidMaterial, SolidMaterial, GrainMaterial],  # noqa: UP007
+    Field(discriminator="type"),
+]
 
 # ---------------------------------------------------------------------------- shapes
 
@@ -548,7 +559,7 @@ Motion = Annotated[
 
 # ---------------------------------------------------------------------------- bodies
 
-MATERIAL_ROLES = {"fluid": "fluid", "solid": "solid"}
+MATERIAL_ROLES = {"fluid": "fluid", "solid": "solid", "grains": "grain"}
 
 
 class Initial(CaseModel):
@@ -611,9 +622,10 @@ class Initial(CaseModel):
 class BoundarySpec(CaseModel):
     """Boundary treatment of a wall body."""
 
-    method: Literal["wall_force", "dynamic_particles"] | None = Field(
+    method: Literal["wall_force", "dynamic_particles", "mdbc"] | None = Field(
         default=None,
-        description="wall_force (repulsive wall forces) or dynamic_particles; default:"
+        description="wall_force (repulsive wall forces), dynamic_particles or mdbc"
+        " (modified dynamic boundary: density from a ghost node in the fluid); default:"
         " numerics.boundary",
     )
 
@@ -655,9 +667,10 @@ class Body(CaseModel):
     """A body: fluid or solid particles filling a shape, or a wall on its surface."""
 
     name: Name = Field(description="unique body name")
-    role: Literal["fluid", "solid", "wall", "rigid"] = Field(
+    role: Literal["fluid", "solid", "wall", "rigid", "grains"] = Field(
         description="fluid or solid: particles fill the shape; wall: boundary particles on"
-        " its surface; rigid: a rigid body (prescribed motion, or floating without one)"
+        " its surface; rigid: a rigid body (prescribed motion, or floating without one);"
+        " grains: discrete spheres (not SPH particles) placed at random in the shape"
     )
     material: Name | None = Field(
         default=None, description="name of a material in `materials` (required for fluid, solid)"
@@ -719,6 +732,23 @@ class Body(CaseModel):
     )
     constraints: RigidConstraints | None = Field(
         default=None, description="rigid bodies: degrees of freedom held fixed"
+    )
+    count: PositiveInt | None = Field(
+        default=None, description="grains: how many grains (or give total_mass)"
+    )
+    total_mass: PositiveFloat | None = Field(
+        default=None,
+        description="grains: their mass in all [kg] (also in 2D: a grain is a sphere or"
+        " cylinder), instead of count; the count is the nearest whole number",
+    )
+    diameter: PositiveFloat | None = Field(default=None, description="grains: diameter [m]")
+    length: PositiveFloat | None = Field(
+        default=None,
+        description="grains: the length [m] of a rod of spheres (a clump), not below the"
+        " diameter; default none (spheres)",
+    )
+    seed: NonNegativeInt | None = Field(
+        default=None, description="grains: seed of the random placement; default 0"
     )
     thermal: WallThermal | None = Field(
         default=None,
@@ -792,6 +822,34 @@ class Body(CaseModel):
         if self.mass is None and (self.center_of_mass is not None or self.inertia is not None):
             raise ValueError(
                 "center_of_mass and inertia go with mass; with a density they follow from the shape"
+            )
+        return self
+
+    @model_validator(mode="after")
+    def _grain_rules(self) -> Body:
+        given = [
+            k
+            for k in ("count", "total_mass", "diameter", "length", "seed")
+            if getattr(self, k) is not None
+        ]
+        if self.role != "grains":
+            if given:
+                raise ValueError(
+                    f"{', '.join(given)}: only allowed on grains bodies (this one is a"
+                    f" {self.role} body)"
+                )
+            return self
+        if self.diameter is None:
+            raise ValueError("a grains body needs its grains' diameter [m]")
+        if (self.count is None) == (self.total_mass is None):
+            raise ValueError(
+                "a grains body needs count or total_mass (one of them; given:"
+                f" {'both' if self.count is not None else 'neither'})"
+            )
+        if self.length is not None and self.length < self.diameter:
+            raise ValueError(
+                f"length {self.length:g} m is below the diameter {self.diameter:g} m (a rod"
+                " of spheres is at least one sphere long)"
             )
         return self
 
@@ -983,7 +1041,7 @@ class Numerics(CaseModel):
         default="predictor_corrector",
         description="time integrator, one rate evaluation per step (sphcli/solver/integrator.py)",
     )
-    boundary: Literal["wall_force", "dynamic_particles"] = Field(
+    boundary: Literal["wall_force", "dynamic_particles", "mdbc"] = Field(
         default="dynamic_particles",
         description="default boundary method of wall bodies (see sphcli/physics/boundary.py)",
     )
@@ -1261,6 +1319,9 @@ class Case(CaseModel):
         default_factory=list,
         description="mooring lines from fixed anchors to fairleads on free rigid bodies",
     )
+    bubbles: Bubbles | None = Field(
+        default=None, description="discrete gas bubbles in the liquid; default none"
+    )
 
     _source: Path | None = PrivateAttr(default=None)
     _base_dir: Path = PrivateAttr(default_factory=Path.cwd)
@@ -1403,7 +1464,7 @@ class Case(CaseModel):
                 if kind == "inlet" and isinstance(patch.velocity, list):
                     _vector(errors, loc + ("velocity",), patch.velocity, dim)
 
-        moving = any(b.role in FILLED_ROLES for b in self.bodies) or any(
+        moving = any(b.role in (*FILLED_ROLES, "grains") for b in self.bodies) or any(
             b.role == "rigid" and b.motion is None for b in self.bodies
         )
         if not moving and not self.inlets:
@@ -1486,6 +1547,7 @@ class Case(CaseModel):
         errors.extend(heat_checks(self))
         errors.extend(solid_checks(self))
         errors.extend(mooring_checks(self))
+        errors.extend(bubble_checks(self))
         if errors:
             raise PydanticCustomError(
                 "case_check", "{message}", {"message": errors[0][1], "errors": errors}

@@ -4,6 +4,8 @@ Run-directory layout (CASE_FORMAT.md)::
 
     <run_dir>/<name>.pvd                 lists every complete frame with its time
     <run_dir>/frames/<name>_NNNNNN.vtu   all particle sets as vertex points
+    <run_dir>/frames/<name>_grains_NNNNNN.vtu   the grains (physics/grains.py), part 1
+    <run_dir>/frames/<name>_bubbles_NNNNNN.vtu  the bubbles (physics/bubbles.py), part 2
 
 Every frame holds the points of all particle sets concatenated (3 coordinates, 2D
 padded with z = 0), the requested fields under their case names (``velocity`` as a
@@ -39,8 +41,15 @@ from pathlib import Path
 import meshio
 import numpy as np
 
+from sphcli.physics.bubbles import sphere_diameter
+
 #: kind number of the known particle sets; other sets follow in ``state.sets`` order
 SET_KINDS = ("fluid", "wall", "solid")
+
+#: the point sets written beside the particles, each in a file of its own per frame
+#: (``frames/<name>_<set>_NNNNNN.vtu``, ``FrameWriter.write_points``): set -> its part
+#: in the pvd
+POINT_SETS = {"grains": 1, "bubbles": 2}
 
 #: case field name -> state array name (fields not listed use the same name)
 FIELD_ARRAYS = {"velocity": "v", "pressure": "p", "density": "rho"}
@@ -167,21 +176,36 @@ def write_vtu(
 # ---------------------------------------------------------------------------- PVD
 
 
-def _read_pvd(pvd: Path) -> list[tuple[float, str]]:
+def _read_pvd(pvd: Path, part: int = 0) -> list[tuple[float, str]]:
+    """(time, file) of the pvd's data sets of ``part`` (0: the particles, else the
+    ``POINT_SETS`` part of a point set)."""
     if not pvd.is_file():
         return []
     root = ET.parse(pvd).getroot()
-    return [(float(ds.attrib["timestep"]), ds.attrib["file"]) for ds in root.iter("DataSet")]
+    return [
+        (float(ds.attrib["timestep"]), ds.attrib["file"])
+        for ds in root.iter("DataSet")
+        if int(ds.attrib.get("part", "0")) == part
+    ]
 
 
-def _write_pvd(pvd: Path, entries: list[tuple[float, str]]) -> None:
+def _write_pvd(
+    pvd: Path,
+    entries: list[tuple[float, str]],
+    point_entries: Mapping[str, list[tuple[float, str]]] | None = None,
+) -> None:
+    """The pvd of the particle frames (part 0) and the point sets' frames (their
+    ``POINT_SETS`` part: ParaView shows those of a time as the blocks of one data set)."""
+    parts = [(0, entries)] + [(POINT_SETS[k], v) for k, v in (point_entries or {}).items()]
     lines = [
         '<?xml version="1.0"?>',
         '<VTKFile type="Collection" version="0.1">',
         "  <Collection>",
     ]
     lines += [
-        f'    <DataSet timestep="{float(t)!r}" group="" part="0" file="{f}"/>' for t, f in entries
+        f'    <DataSet timestep="{float(t)!r}" group="" part="{part}" file="{f}"/>'
+        for part, listed in parts
+        for t, f in listed
     ]
     lines += ["  </Collection>", "</VTKFile>", ""]
     tmp = pvd.with_name(pvd.name + ".tmp")
@@ -207,8 +231,12 @@ class FrameWriter:
         self.frames_dir = self.run_dir / "frames"
         self.pvd_path = self.run_dir / f"{name}.pvd"
         self.entries: list[tuple[float, str]] = []
+        #: the point sets' frames (``write_points``) by set, their parts of the pvd
+        self.point_entries: dict[str, list[tuple[float, str]]] = {k: [] for k in POINT_SETS}
         self.index = 0
         self._pattern = re.compile(rf"^{re.escape(name)}_(\d+)\.vtu$")
+        sets = "|".join(POINT_SETS)
+        self._point_pattern = re.compile(rf"^{re.escape(name)}_(?:{sets})_(\d+)\.vtu$")
 
     @classmethod
     def resume(
@@ -224,6 +252,9 @@ class FrameWriter:
         kept, dropped = [], []
         for t, f in _read_pvd(w.pvd_path):
             (kept if _within(t, time) else dropped).append((t, f))
+        for label, part in POINT_SETS.items():
+            for t, f in _read_pvd(w.pvd_path, part=part):
+                (w.point_entries[label] if _within(t, time) else dropped).append((t, f))
         for _, f in dropped:
             (w.run_dir / f).unlink(missing_ok=True)
         w.entries = kept
@@ -232,12 +263,15 @@ class FrameWriter:
         if w.frames_dir.is_dir():
             for p in w.frames_dir.iterdir():
                 i = w._index_of(p.name)
+                point = w._point_pattern.match(p.name)
+                if point is not None:  # a point set's frame: its index is in group 1
+                    i = int(point.group(1))
                 if (i is not None and i >= w.index) or (
                     p.name.startswith(f"{name}_") and p.name.endswith(".vtu.tmp")
                 ):
                     p.unlink(missing_ok=True)
         if w.pvd_path.is_file() or kept:
-            _write_pvd(w.pvd_path, kept)
+            _write_pvd(w.pvd_path, kept, w.point_entries)
         return w
 
     def _index_of(self, filename: str) -> int | None:
@@ -323,9 +357,57 @@ class FrameWriter:
         )
         os.replace(tmp, path)
         self.entries.append((float(state.time), f"frames/{filename}"))
-        _write_pvd(self.pvd_path, self.entries)
+        if "grain_x" in state.extra:
+            self.point_entries["grains"].append((float(state.time), self.write_grains(state)))
+        if "bubbles_x" in state.extra:
+            self.point_entries["bubbles"].append((float(state.time), self.write_bubbles(state)))
+        _write_pvd(self.pvd_path, self.entries, self.point_entries)
         self.index += 1
         return path
+
+    def write_grains(self, state) -> str:
+        """``frames/<name>_grains_<index>.vtu`` of the grains (physics/grains.py) as their
+        spheres (a rod of spheres shows as its spheres): centres, with ``diameter``,
+        ``velocity``, ``angular_velocity``, and the ``body`` and ``id`` of their grain;
+        returns its path relative to the run directory."""
+        ex = state.extra
+        owner = ex["sphere_owner"]
+        n = len(owner)
+        points = np.zeros((n, 3))
+        points[:, : state.dim] = ex["sphere_x"]
+        velocity = np.zeros((n, 3))
+        velocity[:, : state.dim] = ex["sphere_v"]
+        fields = {
+            "diameter": ex["sphere_diameter"],
+            "velocity": velocity,
+            "angular_velocity": ex["grain_w"][owner],
+            "body": ex["grain_body"][owner],
+            "id": ex["grain_id"][owner],
+        }
+        return self.write_points(state, "grains", points, fields)
+
+    def write_bubbles(self, state) -> str:
+        """``frames/<name>_bubbles_<index>.vtu`` of the bubbles (physics/bubbles.py, in
+        ``state.extra``): their centres, with ``diameter`` [m], ``velocity`` and ``id``;
+        returns its path relative to the run directory."""
+        ex = state.extra
+        fields = {
+            "diameter": sphere_diameter(ex["bubbles_volume"]),
+            "velocity": ex["bubbles_v"],
+            "id": ex["bubbles_id"],
+        }
+        return self.write_points(state, "bubbles", ex["bubbles_x"], fields)
+
+    def write_points(self, state, label: str, points: np.ndarray, fields: dict) -> str:
+        """``frames/<name>_<label>_<index>.vtu`` of the point set ``label`` (of
+        ``POINT_SETS``): ``points`` (n, 3) with ``fields``, the time and the counters;
+        returns its path relative to the run directory."""
+        filename = f"{self.name}_{label}_{self.index:06d}.vtu"
+        path = self.frames_dir / filename
+        tmp = path.with_name(filename + ".tmp")
+        write_vtu(tmp, points, fields, float(state.time), state.counters)
+        os.replace(tmp, path)
+        return f"frames/{filename}"
 
 
 # ---------------------------------------------------------------------------- reading

@@ -33,7 +33,11 @@ Probe types (CASE_FORMAT.md), columns after ``time``:
   with damage, then ``damaged_fraction``, the damaged volume fraction
   sum V D / sum V (V = m / rho) of the selected particles of damaged materials
   (physics/damage.damaged_fraction; NaN where there are none or the snapshot lacks
-  ``damage``).
+  ``damage``); with grains, then ``grains``, their count (the state's counter); with
+  bubbles, then ``bubbles`` (their count), ``gas_volume`` (the gas in them [m^3]; in 2D
+  their spheres' volume) and ``escaped_bubbles`` (how many have left at the free
+  surface or the domain since the start): the state's counters
+  (physics/bubbles.BUBBLE_COUNTERS).
 - ``body``: mean position c [m] and velocity [m/s] of the body's particles, the sum of
   their ``force`` array [N] and its torque about c [N m] (NaN where no set has
   ``force``), then the angular velocity w [rad/s] of the rigid motion that fits the
@@ -67,6 +71,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from sphcli.io.frames import FIELD_ARRAYS, kind_names, list_frames, read_frame
+from sphcli.physics.bubbles import BUBBLE_COUNTERS
 from sphcli.physics.damage import damaged_fraction
 from sphcli.physics.kernels import kernel_values, support_radius
 from sphcli.physics.mooring import MOORING_TENSIONS
@@ -106,6 +111,10 @@ class ProbeContext:
     #: material ids of the solid materials with damage (the totals probe adds
     #: damaged_fraction when there is one)
     damaged_material_ids: frozenset = frozenset()
+    #: the case has grains (the totals probe adds their count, ``grains``)
+    grains: bool = False
+    #: the case has bubbles (the totals probe adds ``BUBBLE_COUNTERS``)
+    bubbles: bool = False
     #: body id -> row in the rigid bodies' state, for the free rigid bodies
     rigid_rows: dict[int, int] = field(default_factory=dict)
     #: mooring name -> its row in the moorings' tensions
@@ -199,6 +208,8 @@ def probe_columns(probe, ctx: ProbeContext) -> list[str]:
         heat = ["thermal_energy", "heat_into_walls"] if ctx.heat else []
         solid = ["elastic_energy", *_vec_columns("momentum", ctx.dim)] if ctx.solid else []
         solid += ["damaged_fraction"] if ctx.damaged_material_ids else []
+        solid += ["grains"] if ctx.grains else []
+        solid += list(BUBBLE_COUNTERS) if ctx.bubbles else []
         return ["mass", "kinetic_energy", "particles", "inflow", "outflow", *heat, *solid]
     if t == "mooring":
         return ["fairlead_tension", "anchor_tension"]
@@ -430,6 +441,11 @@ def _totals(probe, snapshot, ctx, cache) -> list[float]:
     mask = parts[0][1]
     heat = _heat_totals(snapshot, fluid, mask, ctx)
     solid = _solid_totals(snapshot, parts, ctx)
+    # the grains' count, a counter of the state (physics/grains.GrainModule)
+    solid += [float(snapshot.get(COUNTERS, {}).get("grains", math.nan))] if ctx.grains else []
+    if ctx.bubbles:  # the bubbles' counters (physics/bubbles.BubbleModule)
+        counters = snapshot.get(COUNTERS, {})
+        solid += [float(counters.get(key, math.nan)) for key in BUBBLE_COUNTERS]
     if any(m is None for _, m in parts):
         return [math.nan, math.nan, 0.0, *flows, *heat, *solid]
     count = float(sum(np.count_nonzero(m) for _, m in parts))

@@ -1,7 +1,8 @@
 """Wall boundaries: the fluid-wall relation.
 
 Wall particles sit on the lattice behind a wall's surface, in as many layers as the
-kernel support needs. Two methods (case key ``boundary.method``):
+kernel support needs. Three methods (case key ``boundary.method``, default
+``numerics.boundary``):
 
 ``wall_force`` (the seed: "solid boundaries are typically implemented
 using wall forces"): the wall repels fluid along its normal with a Lennard-Jones-type
@@ -24,13 +25,27 @@ wall the truncated kernel pulls the first fluid rows toward it with several hund
 m/s^2 at 0.6 m depth, which only this force balances, and a resting tank settles far
 more slowly than with dynamic particles (10 % pressure error at t = 2 s against 0.2 %).
 
-``dynamic_particles`` (default; Crespo et al., CMC 5 (2007) 173; DualSPHysics' too):
+``dynamic_particles`` (Crespo et al., CMC 5 (2007) 173; DualSPHysics' default):
 wall particles obey continuity and the equation of state like fluid, are fixed (or
 moved by prescribed motion), and push back through the pressure term. Their density is
 floored at the rest density (as DualSPHysics does for its boundary particles): a wall
 particle that fluid only leaves, such as the wall next to an inlet, would otherwise
 fall far below rho0 and suck fluid through the wall with its negative pressure (seen:
 rho = 150 kg/m^3 and fluid breaking out of an inlet channel at t = 0.5 s).
+
+``mdbc`` (modified dynamic boundary, English et al., Comput. Part. Mech. 9 (2022) 1):
+wall particles push back through the pressure term as dynamic particles do, but their
+density is not integrated: each rate evaluation takes it from the fluid at the wall
+particle's ghost node x_g = x_k + 2 d_k n_k, mirrored through the wall surface, by a
+first-order corrected interpolation continued back to x_k (``mdbc_wall_density``).
+The wall's pressure is then the fluid's own, extrapolated: fluid rests on the wall
+with its lattice's half-spacing offset instead of the gap of about a spacing that a
+dynamic wall's density rise holds open where fluid arrives (measured, the inlet
+channel of tests/validation/inlet_channel: 446 particles of the filled 450 at
+1.003 m/s and a wall gap of 0.03 dx, against 314 particles at 1.46 m/s and 1.9 dx on
+dynamic particles). The density is floored at rho0 as for dynamic particles. A
+two-sided particle of a thin wall has fluid on both sides and one ghost node cannot
+serve both: those particles are dynamic (setup.build_walls).
 
 Thin walls (a plate, a baffle, a shell thinner than the layers the kernel support
 needs, down to one particle layer) hold fluid on both sides: their particles are
@@ -45,9 +60,12 @@ particles of a thin wall need nothing more: the pressure term is isotropic, and 
 support still interacts through it in the fluid-fluid pass (weakly: the pair is
 at least two spacings apart).
 
-Both: no-slip walls enter the viscous terms with the velocity Morris, Fox & Zhu
-(JCP 136 (1997) 214) extrapolate for each fluid-wall pair from the fluid particle a at
-distance d_a from the surface to wall particle k at depth d_k behind it,
+All three: the artificial viscosity of a fluid-wall pair acts on the wall-normal
+part of the relative velocity only, so it damps impacts but is no friction along a
+wall (``fluid_wall_pair``). No-slip walls enter the viscous terms with the velocity
+Morris, Fox & Zhu (JCP 136 (1997) 214) extrapolate for each fluid-wall pair from the
+fluid particle a at distance d_a from the surface to wall particle k at depth d_k
+behind it,
 
     v_k = v_w - (d_k / d_a) (v_a - v_w),   so   v_a - v_k = beta (v_a - v_w),
     beta = 1 + d_k / max(d_a, r0 / 2),
@@ -67,10 +85,22 @@ from sphcli.physics.fluid import tait_pressure
 from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import FieldSpec, PhysicsModule
 from sphcli.physics.pairs import cell_coords, neighbour_row
+from sphcli.solver.neighbours import CellList, wrap_periodic
 
 WALL_FORCE = 0
 DYNAMIC_PARTICLES = 1
-BOUNDARY_METHODS = {"wall_force": WALL_FORCE, "dynamic_particles": DYNAMIC_PARTICLES}
+MDBC = 2
+BOUNDARY_METHODS = {
+    "wall_force": WALL_FORCE,
+    "dynamic_particles": DYNAMIC_PARTICLES,
+    "mdbc": MDBC,
+}
+#: below this Shepard sum sum_j V_j W_gj a ghost node has no fluid around it
+MDBC_MIN_KERNEL_SUM = 0.1
+#: below this determinant of the ghost node's moment matrix (dimensionless: each
+#: row scaled by h has its column scaled by 1 / h) the first-order solution is ill
+#: posed and the ghost node takes the Shepard density
+MDBC_MIN_DETERMINANT = 1.0e-3
 
 
 @njit(cache=True, inline="always")
@@ -131,6 +161,7 @@ def fluid_wall_pair(
     depth_k,
     dist,
     ur,
+    ur_normal,
     inv,
     w,
     r0,
@@ -146,7 +177,13 @@ def fluid_wall_pair(
     holds the pressure (dynamic particles), artificial viscosity and no-slip viscosity,
     and a wall-force particle adds w psi(s_ak) n_k to the kernel-weighted mean of the
     module docstring. rho_k' is the wall density the pair uses (its own for dynamic
-    particles, the fluid's for wall-force ones). ``visc_a`` is 2 mu_a.
+    particles, the fluid's for wall-force ones). ``visc_a`` is 2 mu_a. ``ur`` is
+    (v_a - v_k) . r_ak and ``ur_normal`` its wall-normal part ((v_a - v_k) . n_k)
+    (r_ak . n_k): the artificial viscosity acts on that alone, so that it damps the
+    approach to a wall but is no friction along it. On the full ur it held back the
+    dam-break front of tests/validation/dam_break on mDBC walls, which the fluid
+    touches: 5.7 % behind Martin & Moyce at T = 2.95, against 3.2 % on the normal part.
+    The tangential shear of a no-slip wall is the physical viscosity's.
     """
     coef = 0.0
     wpsi = 0.0
@@ -157,7 +194,7 @@ def fluid_wall_pair(
         rhok = rho_a
         wpsi = weighted_wall_force(w, dist, r0, force_d)
     # approaching pairs only, branch-free (see fluid.py)
-    coef -= alpha * c_a * h * min(ur, 0.0) * inv * 2.0 / (rho_a + rhok)
+    coef -= alpha * c_a * h * min(ur_normal, 0.0) * inv * 2.0 / (rho_a + rhok)
     if no_slip:
         # Morris' extrapolated wall velocity: v_a - v_k = beta (v_a - v_w)
         beta = 1.0 + depth_k / max(dist, 0.5 * r0)
@@ -176,12 +213,13 @@ def floor_wall_density(rho, material, rho0):
 
 @njit(parallel=True, fastmath=True, cache=True)
 def wall_continuity(axes, wall, fluid, cells, grid, kern, drho_w):
-    """Dynamic wall particles: d rho_k / dt = sum_f m_f (v_k - v_f) . grad_k W_kf.
+    """Dynamic wall particles: d rho_k / dt = sum_f m_f (v_k - v_f) . grad_k W_kf
+    (0 for the others, whose density is not integrated).
 
-    ``wall`` = (x, v) of the walls, ``fluid`` = (x, v, mass), ``cells`` = (cell_of of
+    ``wall`` = (x, v, method) of the walls, ``fluid`` = (x, v, mass), ``cells`` = (cell_of of
     the walls, cell_start and cell_order of the fluid); ``grid``, ``kern`` as in
     physics/pairs.py."""
-    xw, vw = wall
+    xw, vw, method = wall
     xf, vf, massf = fluid
     cell_of_w, fcell_start, fcell_order = cells
     ncell, period, offsets = grid
@@ -191,6 +229,9 @@ def wall_continuity(axes, wall, fluid, cells, grid, kern, drho_w):
     support2 = support * support
     inv_h = 1.0 / h
     for k in prange(n):
+        if method[k] != DYNAMIC_PARTICLES:
+            drho_w[k] = 0.0
+            continue
         cx, cy, cz = cell_coords(cell_of_w[k], ncell)
         dr = 0.0
         for row in range(offsets.shape[0]):
@@ -217,6 +258,137 @@ def wall_continuity(axes, wall, fluid, cells, grid, kern, drho_w):
         drho_w[k] = dr
 
 
+@njit(cache=True)
+def _first_order_density(a, b, n, arm, min_det):
+    """rho_g + (x_k - x_g) . grad rho from the moment system a [rho_g, grad rho] = b
+    of ``mdbc_wall_density`` (n = dim + 1 unknowns), by Gaussian elimination with
+    partial pivoting; the Shepard density b_0 / a_00 where |det a| < ``min_det``."""
+    det = 1.0
+    shepard = b[0] / a[0, 0]
+    for col in range(n):
+        pivot = col
+        for row in range(col + 1, n):
+            if abs(a[row, col]) > abs(a[pivot, col]):
+                pivot = row
+        if pivot != col:
+            det = -det
+            for q in range(n):
+                a[col, q], a[pivot, q] = a[pivot, q], a[col, q]
+            b[col], b[pivot] = b[pivot], b[col]
+        det *= a[col, col]
+        if a[col, col] == 0.0:
+            return shepard
+        for row in range(col + 1, n):
+            factor = a[row, col] / a[col, col]
+            for q in range(col, n):
+                a[row, q] -= factor * a[col, q]
+            b[row] -= factor * b[col]
+    if abs(det) < min_det:
+        return shepard
+    for row in range(n - 1, -1, -1):
+        acc = b[row]
+        for q in range(row + 1, n):
+            acc -= a[row, q] * b[q]
+        b[row] = acc / a[row, row]
+    rho = b[0]
+    for d in range(n - 1):
+        rho += arm[d] * b[d + 1]
+    return rho
+
+
+@njit(cache=True, inline="always")
+def _gather_moments(point, cell, three, fluid, cells, grid, kern, a, b):
+    """Add into ``a`` and ``b`` the moment system of ``mdbc_wall_density`` at ``point``
+    (in cell ``cell``) from the fluid particles within the kernel support."""
+    xf, massf, rhof = fluid
+    fcell_start, fcell_order = cells
+    ncell, period, offsets = grid
+    kernel, h, norm, support = kern
+    n = b.shape[0]
+    support2 = support * support
+    inv_h = 1.0 / h
+    cx, cy, cz = cell_coords(cell, ncell)
+    for row in range(offsets.shape[0]):
+        ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(row, cx, cy, cz, grid, fcell_start)
+        if not ok:
+            continue
+        for part in range(2):
+            lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
+            for slot in range(lo, hi):
+                j = fcell_order[slot]
+                rx = point[0] - xf[j, 0] + sx
+                ry = point[1] - xf[j, 1] + sy
+                rz = (point[2] - xf[j, 2] + sz) if three else 0.0
+                r2 = rx * rx + ry * ry + rz * rz
+                if r2 >= support2:
+                    continue
+                w, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
+                vol = massf[j] / rhof[j]
+                # phi = [W, grad W] against [1, -r]: rho_j = rho_g - grad rho . r
+                for p in range(n):
+                    if p == 0:
+                        phi = w
+                    elif p == 1:
+                        phi = rx * f
+                    elif p == 2:
+                        phi = ry * f
+                    else:
+                        phi = rz * f
+                    b[p] += massf[j] * phi
+                    a[p, 0] += vol * phi
+                    a[p, 1] -= vol * phi * rx
+                    a[p, 2] -= vol * phi * ry
+                    if three:
+                        a[p, 3] -= vol * phi * rz
+
+
+@njit(parallel=True, fastmath=True, cache=True)
+def mdbc_wall_density(axes, ghost, wall, fluid, cells, grid, kern, limits, rho_w):
+    """mDBC walls: the density of each wall particle k extrapolated from its ghost node.
+
+    The ghost node x_g = x_k + 2 d_k n_k is the wall particle mirrored through the
+    wall surface into the fluid. There the fluid density and its gradient come from
+    the first-order corrected interpolation of Liu & Liu (2006) (English et al., Comput.
+    Part. Mech. 9 (2022) 1): with V_j = m_j / rho_j, r = x_g - x_j and
+    grad_g W_gj = r f_gj,
+
+        sum_j V_j phi_j [1, -(r)^T] [rho_g; grad rho] = sum_j m_j phi_j,
+        phi_j = [W_gj; grad_g W_gj],
+
+    which is exact for a linear density field however the neighbours are truncated
+    (at a free surface, at a corner). The wall particle takes the value continued
+    along the normal, rho_k = rho_g + (x_k - x_g) . grad rho. Where the moment matrix
+    is singular (MDBC_MIN_DETERMINANT) the ghost node takes the Shepard density
+    sum m W / sum V W. Where no fluid is near the ghost (MDBC_MIN_KERNEL_SUM) but
+    some is near the wall particle itself (its normal points away from that fluid:
+    a face that rests on another wall, as a paddle's bottom on a floor, whose corner
+    particles face the floor), the particle takes the Shepard density at x_k; with no
+    fluid near either, it takes the rest density of its material.
+
+    ``ghost`` = (x_g, its cell_of, x_k - x_g, wall index k, rest density) per ghost
+    node; ``wall`` =
+    (x, cell_of) of the walls; ``fluid`` = (x, mass, rho); ``cells`` = (cell_start,
+    cell_order) of the fluid; ``limits`` = (MDBC_MIN_KERNEL_SUM, MDBC_MIN_DETERMINANT).
+    """
+    min_sum, min_det = limits
+    xg, cell_of_g, arm, target, rest = ghost
+    xw, cell_of_w = wall
+    three = len(axes) == 3
+    n = 4 if three else 3
+    for g in prange(xg.shape[0]):
+        a = np.zeros((n, n))
+        b = np.zeros(n)
+        _gather_moments(xg[g], cell_of_g[g], three, fluid, cells, grid, kern, a, b)
+        if a[0, 0] >= min_sum:
+            rho_w[target[g]] = _first_order_density(a, b, n, arm[g], min_det)
+            continue
+        k = target[g]
+        a[:, :] = 0.0
+        b[:] = 0.0
+        _gather_moments(xw[k], cell_of_w[k], three, fluid, cells, grid, kern, a, b)
+        rho_w[k] = b[0] / a[0, 0] if a[0, 0] >= min_sum else rest[g]
+
+
 @njit(parallel=True, fastmath=True, cache=True)
 def fluid_wall_rates(
     axes, fluid, wall, cells, grid, kern, wall_consts, mats, scheme, out, shift_out, grad_v, mu
@@ -225,7 +397,7 @@ def fluid_wall_rates(
     (and, when ``shifting``, the wall's share of ``grad_c`` and ``kernel_sum``), and
     stores sum_k W_ak over wall-force particles in ``wall_weight`` (for wall_reaction).
 
-    ``method[k]`` is WALL_FORCE or DYNAMIC_PARTICLES (module docstring) and ``slip[k]``
+    ``method[k]`` is WALL_FORCE, DYNAMIC_PARTICLES or MDBC (module docstring) and ``slip[k]``
     is 1 for free-slip wall particles, per wall particle so bodies may differ. No-slip
     walls are the viscous partner with Morris' extrapolated velocity and the viscosity
     of the fluid particle. Only the fluid particles ``near`` are visited: those in cells
@@ -311,9 +483,10 @@ def fluid_wall_rates(
                     ur = ux * rx + uy * ry + uz * rz
                     nz = normal[k, 2] if three else 0.0
                     proj = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz
+                    ur_normal = (ux * normal[k, 0] + uy * normal[k, 1] + uz * nz) * proj
                     side, depth_k = wall_side(proj, depth[k], back[k])
                     dist = side * proj - depth_k
-                    dynamic = method[k] == DYNAMIC_PARTICLES
+                    dynamic = method[k] != WALL_FORCE
                     coef, wpsi, rhok = fluid_wall_pair(
                         dynamic,
                         slip[k] == 0,
@@ -326,6 +499,7 @@ def fluid_wall_rates(
                         depth_k,
                         dist,
                         ur,
+                        ur_normal,
                         inv,
                         w,
                         r0,
@@ -454,10 +628,11 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
                     uz = (v[i, 2] - vw[k, 2]) if three else 0.0
                     ur = ux * rx + uy * ry + uz * rz
                     proj = rx * normal[k, 0] + ry * normal[k, 1] + rz * nz
+                    ur_normal = (ux * normal[k, 0] + uy * normal[k, 1] + uz * nz) * proj
                     side, depth_k = wall_side(proj, depth[k], back[k])
                     dist = side * proj - depth_k
                     coef, wpsi, _ = fluid_wall_pair(
-                        method[k] == DYNAMIC_PARTICLES,
+                        method[k] != WALL_FORCE,
                         slip[k] == 0,
                         p_over_rho2[i],
                         p_over_rho2_w[k],
@@ -468,6 +643,7 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
                         depth_k,
                         dist,
                         ur,
+                        ur_normal,
                         inv,
                         w,
                         r0,
@@ -516,8 +692,15 @@ class WallModule(PhysicsModule):
     name = "walls"
 
     def __init__(self, config, wall):
-        #: wall particles never change method, so whether any is dynamic is fixed
-        self.dynamic = bool(len(wall)) and bool(np.any(wall["method"] == DYNAMIC_PARTICLES))
+        # wall particles never change method, so which methods are present is fixed
+        #: whether any wall particle integrates its density (dynamic particles)
+        self.dynamic = bool(np.any(wall["method"] == DYNAMIC_PARTICLES))
+        #: the mDBC wall particles, whose density comes from their ghost nodes
+        self.mdbc = np.flatnonzero(wall["method"] == MDBC)
+        #: whether any wall particle carries a pressure (dynamic particles or mDBC)
+        self.pressured = self.dynamic or len(self.mdbc) > 0
+        #: the ghost nodes' tuple of ``mdbc_wall_density`` (kept while walls stay put)
+        self.ghosts = None
 
     def fields(self):
         return {"wall": WALL_FIELDS, "fluid": (FieldSpec("wall_weight"),)}
@@ -526,10 +709,12 @@ class WallModule(PhysicsModule):
         return (("wall", "rho", "drho"),) if self.dynamic else ()
 
     def prepare(self, sim, time):
-        if not self.dynamic:
+        if not self.pressured:
             return
         wall = sim.state.wall
         mats = sim.config.materials
+        if len(self.mdbc):
+            self.ghost_density(sim)
         floor_wall_density(wall["rho"], wall["material"], mats.rho0)
         tait_pressure(
             wall["rho"],
@@ -548,7 +733,7 @@ class WallModule(PhysicsModule):
         if self.dynamic:
             wall_continuity(
                 sim.axes,
-                (wall["x"], wall["v"]),
+                (wall["x"], wall["v"], wall["method"]),
                 (fluid["x"], fluid["v"], fluid["mass"]),
                 (sim.wall_cells.cell_of, sim.fluid_cells.cell_start, sim.fluid_cells.cell_order),
                 sim.grid_tuple,
@@ -566,6 +751,33 @@ class WallModule(PhysicsModule):
             fluid["wall_weight"],
             shifting[:2] if shifting is not None else None,
             fm.velocity_gradient(fluid),
+        )
+
+    def ghost_density(self, sim) -> None:
+        """The mDBC wall particles' density from their ghost nodes at the current
+        positions (``mdbc_wall_density``), the rest density where no fluid is near."""
+        wall = sim.state.wall
+        fluid = sim.state.fluid
+        if self.ghosts is None or sim.walls_moving:
+            k = self.mdbc
+            arm = (-2.0 * wall["depth"][k])[:, None] * wall["normal"][k]
+            ghosts = wall["x"][k] - arm
+            wrap_periodic(ghosts, sim.grid.lo, sim.grid.period)
+            cells = CellList(sim.grid)
+            cells.update(ghosts)
+            rest = sim.config.materials.rho0[wall["material"][k]]
+            # fixed walls: the ghost nodes never move, so they are placed and binned once
+            self.ghosts = (ghosts, cells.cell_of, arm, k, rest)
+        mdbc_wall_density(
+            sim.axes,
+            self.ghosts,
+            (wall["x"], sim.wall_cells.cell_of),
+            (fluid["x"], fluid["mass"], fluid["rho"]),
+            (sim.fluid_cells.cell_start, sim.fluid_cells.cell_order),
+            sim.grid_tuple,
+            sim.config.kern,
+            (MDBC_MIN_KERNEL_SUM, MDBC_MIN_DETERMINANT),
+            wall["rho"],
         )
 
     def finish(self, sim):

@@ -108,12 +108,13 @@ def absorb(
         if not hit.any():
             continue
         gone |= hit
-        m = float(mass[hit].sum())
+        # one summation for every counter, so that with one material they agree exactly
+        per = np.bincount(material[hit], weights=mass[hit], minlength=len(material_names))
+        m = float(per.sum())
         counters[sink.key] += int(hit.sum())
         counters[sink.key + ".mass"] += m
         counters["outflow"] += int(hit.sum())
         counters["outflow_mass"] += m
-        per = np.bincount(material[hit], weights=mass[hit], minlength=len(material_names))
         for mat, value in enumerate(per):
             if value > 0.0:
                 key = f"outflow_mass.{material_names[mat]}"

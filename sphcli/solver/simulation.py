@@ -90,7 +90,8 @@ class Simulation:
         self._build_grid()
         #: wall seconds spent per phase of the step (neighbours, each module, integrate)
         self.timers: dict[str, float] = defaultdict(float)
-        self._walls_moving = bool(config.motions) or any(m.moves_walls for m in self.modules)
+        #: whether any wall particle moves (prescribed motions, rigid bodies)
+        self.walls_moving = bool(config.motions) or any(m.moves_walls for m in self.modules)
         #: first argument of every pair kernel (physics/pairs.py)
         self.axes = pair_axes(config.dim)
         #: integrator work arrays by name (see _scratch)
@@ -136,12 +137,12 @@ class Simulation:
         moving sets and (when they moved, or ``walls_always``) of the walls."""
         cfg = self.config
         wall = self.state.wall
-        if self._walls_moving and len(wall):
+        if self.walls_moving and len(wall):
             apply_wall_motion(wall, cfg.motions, time, cfg.dim)
             wrap_periodic(wall["x"], self.grid.lo, self.grid.period)
         for name, cells in self.cells.items():
             cells.update(self.state.sets[name]["x"])
-        if len(wall) and (walls_always or self._walls_moving or not self._walls_binned):
+        if len(wall) and (walls_always or self.walls_moving or not self._walls_binned):
             self.wall_cells.update(wall["x"])
             #: per cell, 1 where a wall particle is within one cell
             self.wall_near = self.wall_cells.neighbourhood_occupied()

@@ -28,7 +28,7 @@ from analytic import (
     taylor_green_umax,
 )
 
-from sphcli.case import load_case
+from sphcli.case import case_from_dict, load_case
 from sphcli.io.probes import evaluate_probe, snapshot_from_state
 from sphcli.setup import build_config, build_simulation, probe_context
 
@@ -121,6 +121,113 @@ class Runner:
         return float(np.mean(vals))
 
 
+# ---------------------------------------------------------------------------- walls
+
+WALL_GAP_TOL = 0.6  # [dx] the wall gap of issue 11 (validations 6 and 7)
+
+
+def wall_gap(x: np.ndarray, dx: float, along: int, span, normal: int, surface: float, sign: float):
+    """The wall gap in spacings: along a wall whose surface is ``normal`` coordinate =
+    ``surface`` (the fluid on the ``sign`` side), the mean over columns dx wide of
+    ``along`` in ``span`` of the distance from the surface to the nearest fluid
+    particle's centre, minus dx / 2 (zero for a lattice that touches the wall)."""
+    near = []
+    for lo in np.arange(span[0], span[1] - 0.5 * dx, dx):
+        col = (x[:, along] >= lo) & (x[:, along] < lo + dx)
+        if col.any():
+            near.append(np.min(sign * (x[col, normal] - surface)))
+    return (float(np.mean(near)) - 0.5 * dx) / dx
+
+
+CHANNEL_H, CHANNEL_U = 0.1, 1.0  # [m], [m/s]
+CHANNEL_IN, CHANNEL_OUT = 0.05, 0.5  # inlet and outlet x [m]
+CHANNEL_STEADY = (0.8, 1.2)  # [s] the window of the steady checks
+CHANNEL_COUNT_TOL = 0.02
+CHANNEL_SPEED_TOL = 0.03
+
+
+def run_inlet_channel(spacing: float = 0.01, boundary: str = "mdbc") -> Result:
+    """Issue 11, validation 6: a 2D channel 0.1 m high (no-slip walls of ``boundary``)
+    fed over its height by an inlet at 1 m/s and drained by an outlet 0.45 m
+    downstream. Over the steady window the particle count between inlet and outlet is
+    within 2 % of the filled channel (0.45 x 0.1 / dx^2), the mean speed there within
+    3 % of the inlet's, and the wall gap (``wall_gap``, both walls) at most 0.6 dx."""
+    h, u = CHANNEL_H, CHANNEL_U
+    data = {
+        "name": "inlet_channel",
+        "dimensions": 2,
+        "domain": {"min": [0.0, -0.05], "max": [1.0, h + 0.05]},
+        "particles": {"spacing": spacing},
+        "materials": {
+            "water": {"type": "fluid", "density": 1000.0, "viscosity": 1e-3, "sound_speed": 10 * u}
+        },
+        "bodies": [
+            {
+                "name": "channel",
+                "role": "wall",
+                "shape": {"type": "box", "min": [0.0, 0.0], "max": [1.0, h]},
+                "open_faces": ["-x", "+x"],
+                "boundary": {"method": boundary},
+            }
+        ],
+        "inlets": [
+            {
+                "name": "feed",
+                "material": "water",
+                "shape": {"type": "box", "min": [CHANNEL_IN, 0.0], "max": [CHANNEL_IN, h]},
+                "velocity": [u, 0.0],
+            }
+        ],
+        "outlets": [
+            {
+                "name": "drain",
+                "shape": {"type": "box", "min": [CHANNEL_OUT, 0.0], "max": [CHANNEL_OUT, h]},
+            }
+        ],
+        "time": {"end": CHANNEL_STEADY[1]},
+        "output": {"interval": 0.1},
+    }
+    clock = time.perf_counter()
+    run = Runner(case_from_dict(data))
+    full = (CHANNEL_OUT - CHANNEL_IN) * h / spacing**2
+    inner = (CHANNEL_IN + 0.05, CHANNEL_OUT - 0.05)  # clear of the inlet and outlet
+    counts, speeds, gaps = [], [], []
+    for t in np.arange(CHANNEL_STEADY[0], CHANNEL_STEADY[1] + 1e-9, 0.05):
+        run.run_to(float(t))
+        x, v = run.state.fluid["x"], run.state.fluid["v"]
+        counts.append(np.count_nonzero((x[:, 0] > CHANNEL_IN) & (x[:, 0] < CHANNEL_OUT)))
+        mid = x[(x[:, 0] > inner[0]) & (x[:, 0] < inner[1])]
+        speeds.append(v[(x[:, 0] > inner[0]) & (x[:, 0] < inner[1]), 0].mean())
+        gaps.append(
+            0.5
+            * (
+                wall_gap(mid, spacing, 0, inner, 1, 0.0, 1.0)
+                + wall_gap(mid, spacing, 0, inner, 1, h, -1.0)
+            )
+        )
+    res = Result(
+        "inlet_channel", f"dx = {spacing:g}, {boundary} walls", runtime=time.perf_counter() - clock
+    )
+    count, speed, gap = float(np.mean(counts)), float(np.mean(speeds)), float(np.mean(gaps))
+    window = f"mean over t in [{CHANNEL_STEADY[0]:g}, {CHANNEL_STEADY[1]:g}]"
+    res.checks += [
+        Check(
+            "particle count between inlet and outlet",
+            abs(count / full - 1.0),
+            CHANNEL_COUNT_TOL,
+            detail=f"{count:.1f} against the filled channel's {full:.0f} ({window})",
+        ),
+        Check(
+            "mean speed between inlet and outlet",
+            abs(speed / u - 1.0),
+            CHANNEL_SPEED_TOL,
+            detail=f"{speed:.4f} m/s against the inlet's {u:g} m/s ({window})",
+        ),
+        Check("wall gap", abs(gap), WALL_GAP_TOL, unit=" dx", detail=f"{gap:+.3f} dx ({window})"),
+    ]
+    return res
+
+
 # ---------------------------------------------------------------------------- hydrostatic
 
 HYDRO_TOL = 0.02  # |p - rho g d| / (rho g d) at each depth
@@ -128,9 +235,12 @@ HYDRO_SAMPLE = 0.02  # probe sampling interval [time units]
 HYDRO_WINDOW = 1.0  # the settled window at the end of the run, over which p is averaged
 
 
-def run_hydrostatic(dim: int = 2, spacing: float | None = None) -> Result:
+def run_hydrostatic(
+    dim: int = 2, spacing: float | None = None, boundary: str | None = None
+) -> Result:
     """Hydrostatic tank: p at two depths within 2 % of rho0 g d after settling; mass
-    conserved; no particle outside the tank.
+    conserved; no particle outside the tank; the wall gap at the floor (``wall_gap``)
+    at most WALL_GAP_TOL. ``boundary``: the wall method, else the case's.
 
     "After settling" is the last ``HYDRO_WINDOW`` of the run (the case's ``time.end``),
     after the gravity ramp: the column still rings acoustically (period about
@@ -139,12 +249,15 @@ def run_hydrostatic(dim: int = 2, spacing: float | None = None) -> Result:
     """
     name = f"hydrostatic_{dim}d"
     overrides = [] if spacing is None else [f"particles.spacing={spacing}"]
+    if boundary is not None:
+        overrides.append(f"numerics.boundary={boundary}")
     case = load("hydrostatic", name, overrides)
     end = case.time.end
     clock = time.perf_counter()
     run = Runner(case)
     fluid_box = next(b for b in case.bodies if b.role == "fluid").shape
-    tank = next(b for b in case.bodies if b.role == "wall").shape
+    tank_body = next(b for b in case.bodies if b.role == "wall")
+    tank = tank_body.shape
     H = fluid_box.max[-1]
     g = abs(case.gravity[-1])
     rho0 = case.materials["water"].density
@@ -160,7 +273,8 @@ def run_hydrostatic(dim: int = 2, spacing: float | None = None) -> Result:
     settled = times > end - HYDRO_WINDOW + 1e-9
     res = Result(
         name,
-        f"dx = {case.particles.spacing:g}, h = {case.particles.h / case.particles.spacing:g} dx",
+        f"dx = {case.particles.spacing:g}, h = {case.particles.h / case.particles.spacing:g} dx,"
+        f" {case.boundary_method(tank_body)} walls",
         runtime=runtime,
     )
     res.info["settled window"] = f"t in ({end - HYDRO_WINDOW:g}, {end:g}], {settled.sum()} samples"
@@ -194,6 +308,18 @@ def run_hydrostatic(dim: int = 2, spacing: float | None = None) -> Result:
     lo, hi = np.asarray(tank.min), np.asarray(tank.max)
     outside = int(np.count_nonzero(np.any((x < lo) | (x > hi), axis=1)))
     res.checks.append(Check("particles outside the tank", float(outside), 0.0))
+    dx = case.particles.spacing
+    inner = np.all((x[:, :-1] > lo[:-1] + 0.1) & (x[:, :-1] < hi[:-1] - 0.1), axis=1)
+    gap = wall_gap(x[inner], dx, 0, (lo[0] + 0.1, hi[0] - 0.1), dim - 1, lo[-1], 1.0)
+    res.checks.append(
+        Check(
+            "wall gap at the floor",
+            abs(gap),
+            WALL_GAP_TOL,
+            unit=" dx",
+            detail=f"{gap:+.3f} dx (signed: negative is nearer than dx / 2)",
+        )
+    )
     res.info["max |v| / sqrt(g H) at end"] = f"{vmax[-1] / math.sqrt(g * H):.3g}"
     res.info["rho range at end"] = f"{fluid['rho'].min():.2f} .. {fluid['rho'].max():.2f}"
     res.info["c0"] = c0

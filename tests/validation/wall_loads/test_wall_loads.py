@@ -4,7 +4,11 @@ rho g H^2 / 2 and the vertical force on the tank within 3 % of the water's weigh
 (per unit depth in 2D). The case is the settled 2D hydrostatic tank of
 tests/validation/hydrostatic (dx = 0.05, 18 particles deep, gravity ramped in over 1 s,
 measured at t = 2 s). Also: the wall reaction balances the fluid's wall accelerations
-to round-off, for both boundary methods."""
+to round-off, for every boundary method.
+
+The loads on a still tank are checked on dynamic-particle and mDBC walls: both carry
+the fluid's pressure. (Wall-force walls carry it only through the repulsion, at the
+first row's distance, and settle more slowly: physics/boundary.py.)"""
 
 import numpy as np
 import pytest
@@ -20,8 +24,9 @@ def _settled(boundary: str, end: float = 2.0):
     return case, sim
 
 
-def test_wall_loads_on_a_still_tank():
-    case, sim = _settled("dynamic_particles")
+@pytest.mark.parametrize("boundary", ["dynamic_particles", "mdbc"])
+def test_wall_loads_on_a_still_tank(boundary):
+    case, sim = _settled(boundary)
     sim.update_wall_forces()
     wall = sim.state.wall
     fluid = sim.state.fluid
@@ -43,7 +48,7 @@ def test_wall_loads_on_a_still_tank():
     assert -vertical == pytest.approx(weight, rel=0.03)
 
 
-@pytest.mark.parametrize("boundary", ["dynamic_particles", "wall_force"])
+@pytest.mark.parametrize("boundary", ["dynamic_particles", "wall_force", "mdbc"])
 def test_wall_reaction_balances_fluid_wall_accelerations(boundary):
     _, sim = _settled(boundary, end=0.3)
     sim.update_wall_forces()
