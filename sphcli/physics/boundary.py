@@ -343,7 +343,7 @@ def _gather_moments(point, cell, three, fluid, cells, grid, kern, a, b):
 
 
 @njit(parallel=True, fastmath=True, cache=True)
-def mdbc_wall_density(axes, ghost, wall, fluid, cells, grid, kern, limits, rho_w):
+def mdbc_wall_density(axes, ghost, wall, fluid, cells, grid, kern, limits, scratch, rho_w):
     """mDBC walls: the density of each wall particle k extrapolated from its ghost node.
 
     The ghost node x_g = x_k + 2 d_k n_k is the wall particle mirrored through the
@@ -368,7 +368,9 @@ def mdbc_wall_density(axes, ghost, wall, fluid, cells, grid, kern, limits, rho_w
     ``ghost`` = (x_g, its cell_of, x_k - x_g, wall index k, rest density) per ghost
     node; ``wall`` =
     (x, cell_of) of the walls; ``fluid`` = (x, mass, rho); ``cells`` = (cell_start,
-    cell_order) of the fluid; ``limits`` = (MDBC_MIN_KERNEL_SUM, MDBC_MIN_DETERMINANT).
+    cell_order) of the fluid; ``limits`` = (MDBC_MIN_KERNEL_SUM, MDBC_MIN_DETERMINANT);
+    ``scratch`` = (n_ghost, dim + 1, dim + 2) work array of the moment systems (one
+    per ghost node, so the parallel loop allocates nothing).
     """
     min_sum, min_det = limits
     xg, cell_of_g, arm, target, rest = ghost
@@ -376,8 +378,10 @@ def mdbc_wall_density(axes, ghost, wall, fluid, cells, grid, kern, limits, rho_w
     three = len(axes) == 3
     n = 4 if three else 3
     for g in prange(xg.shape[0]):
-        a = np.zeros((n, n))
-        b = np.zeros(n)
+        a = scratch[g, :, :n]
+        b = scratch[g, :, n]
+        a[:, :] = 0.0
+        b[:] = 0.0
         _gather_moments(xg[g], cell_of_g[g], three, fluid, cells, grid, kern, a, b)
         if a[0, 0] >= min_sum:
             rho_w[target[g]] = _first_order_density(a, b, n, arm[g], min_det)
@@ -701,6 +705,8 @@ class WallModule(PhysicsModule):
         self.pressured = self.dynamic or len(self.mdbc) > 0
         #: the ghost nodes' tuple of ``mdbc_wall_density`` (kept while walls stay put)
         self.ghosts = None
+        #: the work array of ``mdbc_wall_density``'s moment systems
+        self.scratch = None
 
     def fields(self):
         return {"wall": WALL_FIELDS, "fluid": (FieldSpec("wall_weight"),)}
@@ -768,6 +774,8 @@ class WallModule(PhysicsModule):
             rest = sim.config.materials.rho0[wall["material"][k]]
             # fixed walls: the ghost nodes never move, so they are placed and binned once
             self.ghosts = (ghosts, cells.cell_of, arm, k, rest)
+        if self.scratch is None:
+            self.scratch = np.empty((len(self.mdbc), sim.config.dim + 1, sim.config.dim + 2))
         mdbc_wall_density(
             sim.axes,
             self.ghosts,
@@ -777,6 +785,7 @@ class WallModule(PhysicsModule):
             sim.grid_tuple,
             sim.config.kern,
             (MDBC_MIN_KERNEL_SUM, MDBC_MIN_DETERMINANT),
+            self.scratch,
             wall["rho"],
         )
 

@@ -196,8 +196,9 @@ def run_inlet_channel(spacing: float = 0.01, boundary: str = "mdbc") -> Result:
         run.run_to(float(t))
         x, v = run.state.fluid["x"], run.state.fluid["v"]
         counts.append(np.count_nonzero((x[:, 0] > CHANNEL_IN) & (x[:, 0] < CHANNEL_OUT)))
-        mid = x[(x[:, 0] > inner[0]) & (x[:, 0] < inner[1])]
-        speeds.append(v[(x[:, 0] > inner[0]) & (x[:, 0] < inner[1]), 0].mean())
+        between = (x[:, 0] > inner[0]) & (x[:, 0] < inner[1])
+        mid = x[between]
+        speeds.append(v[between, 0].mean())
         gaps.append(
             0.5
             * (
