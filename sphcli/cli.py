@@ -1,7 +1,8 @@
 """The ``sphcli`` command line (click).
 
 Exit status: 0 done; 2 the case or the command line is wrong (one message naming the
-file, the key path and what is expected); 3 the run diverged; 130 interrupted.
+file, the key path and what is expected); 3 the run diverged; 130 interrupted (the
+console script, console.py, answers Ctrl-C outside a run's time loop).
 """
 
 import json
@@ -35,12 +36,6 @@ def _threads(threads: int | None) -> None:
             param_hint="--threads",
         )
     numba.set_num_threads(threads)
-
-
-def _interrupted_early() -> None:
-    """Ctrl-C before the time loop (filling particles, compiling): nothing to save."""
-    click.echo("interrupted before the time loop started; nothing was saved", err=True)
-    sys.exit(EXIT_INTERRUPTED)
 
 
 def _load(case_file: str, overrides=(), end: float | None = None):
@@ -101,8 +96,6 @@ def run(case_file, output_dir, overrides, end, threads, quiet):
         status = start_run(case, Path(output_dir) if output_dir else None, quiet=quiet)
     except CaseError as exc:
         _fail(str(exc))
-    except KeyboardInterrupt:
-        _interrupted_early()
     sys.exit(status)
 
 
@@ -132,8 +125,6 @@ def restart(run_dir, checkpoint, end, force, threads, quiet):
         )
     except (CaseError, RestartError) as exc:
         _fail(str(exc))
-    except KeyboardInterrupt:
-        _interrupted_early()
     sys.exit(status)
 
 
@@ -144,17 +135,22 @@ def restart(run_dir, checkpoint, end, force, threads, quiet):
 )
 def validate(case_file, overrides):
     """Check CASE_FILE without running; print particle counts, h, dt and memory."""
-    from sphcli.setup import build_config, build_state, wave_speeds
+    from sphcli.setup import (
+        build_config,
+        build_state,
+        outside_domain_warnings,
+        simulation_of,
+        wave_speeds,
+    )
     from sphcli.solid_setup import dt_max_warning
-    from sphcli.solver.simulation import Simulation
 
     case = _load(case_file, overrides)
     try:
         config = build_config(case)
         state = build_state(case, config)
+        sim = simulation_of(case, config, state)
     except CaseError as exc:
         _fail(str(exc))
-    sim = Simulation(config, state)
     click.echo(f"{case_file}: valid ({case.dimensions}D case {case.name!r})")
     empty = []
     for i, body in enumerate(case.bodies):
@@ -186,8 +182,8 @@ def validate(case_file, overrides):
     )
     steps = case.time.end / sim.state.dt
     click.echo(f"  about {steps:.3g} steps to t = {case.time.end:g} s at the initial dt")
-    warning = dt_max_warning(case, config)
-    if warning is not None:
+    warnings = [w for w in (dt_max_warning(case, config),) if w is not None]
+    for warning in warnings + outside_domain_warnings(case, sim):
         click.echo(f"warning: {warning}", err=True)
     for where in empty:
         click.echo(

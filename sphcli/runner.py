@@ -39,7 +39,13 @@ from sphcli.case.models import Case
 from sphcli.io.checkpoints import CheckpointManager, read_checkpoint, read_continuation
 from sphcli.io.frames import FrameWriter, list_frames
 from sphcli.io.probes import ProbeWriter
-from sphcli.setup import build_config, build_state, probe_context
+from sphcli.setup import (
+    build_config,
+    build_state,
+    outside_domain_warnings,
+    probe_context,
+    simulation_of,
+)
 from sphcli.solid_setup import dt_max_warning, stable_solid_dt
 from sphcli.solver.simulation import Diverged, Simulation, StepInfo
 from sphcli.solver.state import SimulationState
@@ -152,11 +158,12 @@ def _derived_header(case: Case, sim: Simulation) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _warnings(case: Case, config) -> list[str]:
-    """Warnings about the case as set up (a dt_max the solids cannot use): logged and
-    printed to stderr (also with ``--quiet``, which only hides the progress line); each
-    run or restart reports them once."""
-    found = [w for w in (dt_max_warning(case, config),) if w is not None]
+def _warnings(case: Case, sim: Simulation) -> list[str]:
+    """Warnings about the case as set up (a dt_max the solids cannot use, bodies filled
+    partly outside the domain): logged and printed to stderr (also with ``--quiet``,
+    which only hides the progress line); each run or restart reports them once."""
+    found = [w for w in (dt_max_warning(case, sim.config),) if w is not None]
+    found += outside_domain_warnings(case, sim)
     for text in found:
         log.warning("%s", text)
         Console(stderr=True).print(
@@ -174,10 +181,20 @@ def _body_counts(case: Case, sim: Simulation) -> dict[str, int]:
 
 
 class _Interrupt:
-    """SIGINT/SIGTERM set a flag; the loop stops after the current step."""
+    """SIGINT and SIGTERM during a run (runner.py's module docstring).
+
+    While the run is set up (``setting_up``: filling particles, compiling kernels) a
+    signal raises KeyboardInterrupt at once. Python may swallow that exception where it
+    lands in a callback (llvmlite calls back into Python while numba compiles: "Exception
+    ignored ..."), so the signal is also kept in ``signal`` and the set-up checks it when
+    it ends. In the time loop a signal only sets ``signal``: the loop stops after the
+    current step and writes a checkpoint; a second SIGINT (Ctrl-C again: a step may take
+    minutes while numba compiles it) raises KeyboardInterrupt, and the run stops without
+    one."""
 
     def __init__(self):
         self.signal: int | None = None
+        self.setting_up = True
         self._previous = {}
 
     def __enter__(self):
@@ -189,7 +206,10 @@ class _Interrupt:
         return self
 
     def _handle(self, signum, frame):
+        again = self.signal is not None
         self.signal = signum
+        if self.setting_up or (again and signum == signal.SIGINT):
+            raise KeyboardInterrupt
 
     def __exit__(self, *exc):
         for sig, handler in self._previous.items():
@@ -266,14 +286,14 @@ class Run:
         )
         return path
 
-    def execute(self, end: float) -> int:
-        """Run to ``end``; returns the exit status."""
+    def execute(self, end: float, interrupt: _Interrupt) -> int:
+        """Run to ``end`` under ``interrupt`` (entered, its set-up over); returns the
+        exit status."""
+        interrupt.setting_up = False
         sim = self.sim
         st = sim.state
         start_step = st.step
         wall0 = time.perf_counter()
-        if st.step == 0:
-            self._output(st.time)
         eps = 1e-12 * max(1.0, abs(end))
 
         def keep_continuation() -> None:
@@ -282,7 +302,6 @@ class Run:
                 sim.store_state()
                 self.continuation = copy.deepcopy(st)
 
-        keep_continuation()
         console = Console(stderr=True)
         progress = Progress(
             TextColumn("[bold]{task.description}"),
@@ -295,7 +314,9 @@ class Run:
             transient=False,
         )
         status, reason = EXIT_DONE, "end time reached"
-        with _Interrupt() as interrupt, progress:
+        #: a second Ctrl-C stopped the run inside a step: no checkpoint of that state
+        abandoned = False
+        with progress:
             task = progress.add_task(self.case.name, total=end, completed=st.time, info="")
             last_update = [0.0]
 
@@ -317,9 +338,16 @@ class Run:
                 return interrupt.signal is None
 
             try:
+                if st.step == 0:
+                    self._output(st.time)
+                keep_continuation()
                 sim.run(end, observer)
             except Diverged as exc:
                 status, reason = EXIT_DIVERGED, str(exc)
+            except KeyboardInterrupt:
+                abandoned = True
+                status = EXIT_INTERRUPTED
+                reason = "interrupted twice: stopped within a step, the last checkpoint stands"
             progress.update(task, completed=st.time)
             if interrupt.signal is not None and status == EXIT_DONE and st.time < end:
                 status = EXIT_INTERRUPTED
@@ -327,7 +355,7 @@ class Run:
         wall = time.perf_counter() - wall0
         if status == EXIT_DONE and not self.frames_has(st.time):
             self.frames.write(st)
-        if status != EXIT_DIVERGED:
+        if status != EXIT_DIVERGED and not abandoned:
             cont = self.continuation
             landed = (
                 status == EXIT_DONE
@@ -357,13 +385,18 @@ class Run:
             st.step,
             wall,
         )
-        if not self.quiet:
+        if not self.quiet or status == EXIT_INTERRUPTED:
             console.print(
                 f"{label[status]}: {reason}; t = {st.time:.6g} s, {st.step} steps, "
-                f"{wall:.1f} s; output in {self.files.root}"
+                f"{wall:.1f} s; output in {self.files.root}",
+                markup=False,
+                highlight=False,
+                soft_wrap=True,
             )
         if status == EXIT_DIVERGED:
-            console.print(f"error: the run diverged: {reason}")
+            console.print(
+                f"error: the run diverged: {reason}", markup=False, highlight=False, soft_wrap=True
+            )
         return status
 
     def frames_has(self, t: float) -> bool:
@@ -371,15 +404,18 @@ class Run:
         return bool(times) and abs(times[-1] - t) <= 1e-12 * max(1.0, abs(t))
 
 
-def _diverged_at_start(files: RunFiles, case: Case, reason: str, quiet: bool) -> int:
-    """The initial state already fails (e.g. its first dt is below ``dt_min``)."""
-    RunRecord(
-        files,
-        {"version": __version__, "case": case.name, "case_hash": case_hash(case), "start": _now()},
-    ).write(status="diverged", exit_reason=reason, end=_now(), steps=0, time=0.0)
-    log.info("diverged: %s", reason)
-    Console(stderr=True).print(f"error: the run diverged: {reason}")
-    return EXIT_DIVERGED
+def _ended_in_setup(record: RunRecord, status: str, reason: str, message: str) -> int:
+    """A run that ends before its time loop: ``record`` (run.json) says ``status`` and
+    why, and one line (``message``) goes to stderr."""
+    record.write(status=status, exit_reason=reason, end=_now())
+    log.info("%s: %s", status, reason)
+    Console(stderr=True).print(message, markup=False, highlight=False, soft_wrap=True)
+    return EXIT_DIVERGED if status == "diverged" else EXIT_INTERRUPTED
+
+
+def _interrupted_in_setup(record: RunRecord, what: str) -> int:
+    reason = f"interrupted during {what}"
+    return _ended_in_setup(record, "interrupted", reason, f"{reason}, before the time loop ran")
 
 
 def start_run(
@@ -390,50 +426,56 @@ def start_run(
     root.mkdir(parents=True, exist_ok=True)
     files = RunFiles(root, case.name)
     handler = _setup_logging(files.log)
+    first = {"version": __version__, "case": case.name, "case_hash": case_hash(case)}
+    first.update(start=_now(), steps=0, time=0.0)
     try:
-        config = build_config(case)
-        state = build_state(case, config)
-        try:
-            sim = Simulation(config, state)
-        except Diverged as exc:
-            return _diverged_at_start(files, case, str(exc), quiet)
-        files.case_yaml.write_text(_derived_header(case, sim) + dump_case(case))
-        warnings = _warnings(case, config)
-        record = RunRecord(
-            files,
-            {
-                "version": __version__,
-                "case": case.name,
-                "case_hash": case_hash(case),
-                "start": _now(),
-                "status": "running",
-                "threads": numba.get_num_threads(),
-                "particles_per_body": _body_counts(case, sim),
-                "particles": state.particle_count(),
-                **({"warnings": warnings} if warnings else {}),
-            },
-        )
-        record.write()
-        solid = f", {len(state.sets['solid'])} solid" if "solid" in state.sets else ""
-        log.info(
-            "start %s: %d fluid and %d wall particles%s, h = %.4g m",
-            case.name,
-            len(state.fluid),
-            len(state.wall),
-            solid,
-            config.h,
-        )
-        run = Run(
-            case,
-            sim,
-            files,
-            record,
-            FrameWriter(root, case.name, list(case.output.fields)),
-            ProbeWriter(root, case.probes, probe_context(case, config)),
-            CheckpointManager(files.checkpoints, case.name, case.checkpoint.keep),
-            quiet,
-        )
-        return run.execute(end if end is not None else case.time.end)
+        with _Interrupt() as interrupt:
+            try:
+                config = build_config(case)
+                state = build_state(case, config)
+                sim = simulation_of(case, config, state)
+                files.case_yaml.write_text(_derived_header(case, sim) + dump_case(case))
+                warnings = _warnings(case, sim)
+                record = RunRecord(
+                    files,
+                    {
+                        **first,
+                        "status": "running",
+                        "threads": numba.get_num_threads(),
+                        "particles_per_body": _body_counts(case, sim),
+                        "particles": state.particle_count(),
+                        **({"warnings": warnings} if warnings else {}),
+                    },
+                )
+                record.write()
+                solid = f", {len(state.sets['solid'])} solid" if "solid" in state.sets else ""
+                log.info(
+                    "start %s: %d fluid and %d wall particles%s, h = %.4g m",
+                    case.name,
+                    len(state.fluid),
+                    len(state.wall),
+                    solid,
+                    config.h,
+                )
+                run = Run(
+                    case,
+                    sim,
+                    files,
+                    record,
+                    FrameWriter(root, case.name, list(case.output.fields)),
+                    ProbeWriter(root, case.probes, probe_context(case, config)),
+                    CheckpointManager(files.checkpoints, case.name, case.checkpoint.keep),
+                    quiet,
+                )
+            except Diverged as exc:  # the initial state fails (its first dt below dt_min)
+                reason = str(exc)
+                message = f"error: the run diverged: {reason}"
+                return _ended_in_setup(RunRecord(files, first), "diverged", reason, message)
+            except KeyboardInterrupt:
+                interrupt.signal = interrupt.signal or signal.SIGINT
+            if interrupt.signal is not None:  # also where the KeyboardInterrupt was swallowed
+                return _interrupted_in_setup(RunRecord(files, first), "set-up (filling, compiling)")
+            return run.execute(end if end is not None else case.time.end, interrupt)
     finally:
         log.removeHandler(handler)
         handler.close()
@@ -479,33 +521,39 @@ def restart_run(
         # from the step before it, as the uninterrupted run did
         state, continuation = continuation, None
     handler = _setup_logging(files.log)
+    record_data = json.loads(files.run_json.read_text()) if files.run_json.exists() else {}
+    record = RunRecord(files, record_data)
     try:
-        config = build_config(case)
-        sim = Simulation(config, state)
-        _warnings(case, config)
-        record_data = json.loads(files.run_json.read_text()) if files.run_json.exists() else {}
-        record = RunRecord(files, record_data)
-        record.write(status="running", restarted_from=path.name, restart=_now())
-        log.info(
-            "restart %s from %s at t = %.6g s, step %d",
-            case.name,
-            path.name,
-            state.time,
-            state.step,
-        )
-        ctx = probe_context(case, config)
-        run = Run(
-            case,
-            sim,
-            files,
-            record,
-            FrameWriter.resume(root, case.name, list(case.output.fields), state.time),
-            ProbeWriter.resume(root, case.probes, ctx, state.time),
-            manager,
-            quiet,
-            continuation,
-        )
-        return run.execute(end)
+        with _Interrupt() as interrupt:
+            try:
+                config = build_config(case)
+                sim = simulation_of(case, config, state)
+                _warnings(case, sim)
+                record.write(status="running", restarted_from=path.name, restart=_now())
+                log.info(
+                    "restart %s from %s at t = %.6g s, step %d",
+                    case.name,
+                    path.name,
+                    state.time,
+                    state.step,
+                )
+                ctx = probe_context(case, config)
+                run = Run(
+                    case,
+                    sim,
+                    files,
+                    record,
+                    FrameWriter.resume(root, case.name, list(case.output.fields), state.time),
+                    ProbeWriter.resume(root, case.probes, ctx, state.time),
+                    manager,
+                    quiet,
+                    continuation,
+                )
+            except KeyboardInterrupt:
+                interrupt.signal = interrupt.signal or signal.SIGINT
+            if interrupt.signal is not None:  # also where the KeyboardInterrupt was swallowed
+                return _interrupted_in_setup(record, f"the restart's set-up from {path.name}")
+            return run.execute(end, interrupt)
     finally:
         log.removeHandler(handler)
         handler.close()

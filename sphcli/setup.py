@@ -61,8 +61,9 @@ from sphcli.solver.motion import (
     parse_ground_motion,
     parse_motion_table,
 )
+from sphcli.solver.neighbours import outside_box
 from sphcli.solver.outlets import OutletSink
-from sphcli.solver.simulation import WALL_FIELDS, Simulation
+from sphcli.solver.simulation import WALL_FIELDS, Simulation, StepBelowMinimum
 from sphcli.solver.state import ParticleSet, SimulationState
 from sphcli.wave_setup import add_damping_module, add_wave_forcing_module, check_zones
 
@@ -801,8 +802,46 @@ def probe_context(case: Case, config: SolverConfig) -> ProbeContext:
     )
 
 
+def outside_domain_warnings(case: Case, sim: Simulation) -> list[str]:
+    """A line per body filled partly outside the domain (on an axis that is not
+    periodic): how many of its particles lie there; the first step removes them and
+    counts them in ``left_domain``."""
+    cfg = sim.config
+    lo = np.asarray(cfg.domain_lo, dtype=float)
+    hi = np.asarray(cfg.domain_hi, dtype=float)
+    found = []
+    for name in sim.moving:
+        pset = sim.state.sets[name]
+        out = outside_box(pset["x"], lo, hi, sim.grid.period)
+        if not out.any():
+            continue
+        lost = np.bincount(pset["body"][out], minlength=len(case.bodies))
+        filled = np.bincount(pset["body"], minlength=len(case.bodies))
+        for i in np.flatnonzero(lost):
+            found.append(
+                f"bodies[{i}] ({case.bodies[i].name}): {lost[i]} of its {filled[i]} particles"
+                " lie outside the domain; the first step removes them (counted in left_domain)"
+            )
+    return found
+
+
+def simulation_of(case: Case, config: SolverConfig, state: SimulationState) -> Simulation:
+    """The ``Simulation`` of a case's set-up (or restarted) state. A first stable step
+    already below ``time.dt_min`` is the case's fault: a ``CaseError`` (exit status 2)
+    at that key, not a divergence."""
+    try:
+        return Simulation(config, state)
+    except StepBelowMinimum as exc:
+        raise case_error(
+            case,
+            "time.dt_min",
+            f"{config.dt_min:g} s is above the stable time step of the initial state,"
+            f" {exc.dt:.3g} s at t = {state.time:g} s (the limit of {exc.limit}): lower"
+            " dt_min below it or leave it out",
+        ) from None
+
+
 def build_simulation(case: Case) -> Simulation:
     """A ready-to-run ``Simulation`` for a validated case."""
     config = build_config(case)
-    state = build_state(case, config)
-    return Simulation(config, state)
+    return simulation_of(case, config, build_state(case, config))

@@ -38,6 +38,12 @@ from dataclasses import dataclass
 import numpy as np
 
 
+class PhysicsError(RuntimeError):
+    """A physics module cannot go on with the run (a grain touching more neighbours than
+    it keeps, a contact it cannot share): the simulation stops as diverged (exit 3)
+    with this message, at the time and step it names."""
+
+
 @dataclass(frozen=True)
 class FieldSpec:
     """A per-particle array a module needs: a scalar, a ``vector`` (dim components) or a

@@ -30,7 +30,7 @@ import numpy as np
 
 from sphcli.physics.boundary import WALL_FIELDS, WallModule
 from sphcli.physics.fluid import FluidModule
-from sphcli.physics.module import PhysicsModule
+from sphcli.physics.module import PhysicsError, PhysicsModule
 from sphcli.physics.pairs import pair_axes
 from sphcli.physics.timestep import max_norms
 from sphcli.solver import integrator as integ
@@ -46,6 +46,16 @@ __all__ = ["WALL_FIELDS", "Diverged", "Simulation", "StepInfo"]
 
 class Diverged(RuntimeError):
     """The run met a non-finite value or a time step below ``dt_min``."""
+
+
+class StepBelowMinimum(Diverged):
+    """The stable step ``dt`` [s], limited by the module ``limit``, fell below
+    ``time.dt_min`` [s]: on the initial state a fault of the case, not a divergence."""
+
+    def __init__(self, message: str, dt: float, limit: str):
+        super().__init__(message)
+        self.dt = dt
+        self.limit = limit
 
 
 @dataclass
@@ -219,10 +229,12 @@ class Simulation:
         if cfg.dt_min is not None and dt < cfg.dt_min:
             vmax, amax = self.fluid_norms
             which = min(limits, key=limits.get)
-            raise Diverged(
+            raise StepBelowMinimum(
                 f"time step {dt:.3e} s fell below dt_min = {cfg.dt_min:.3e} s at "
                 f"t = {self.state.time:.6g} s, step {self.state.step} "
-                f"(limit of {which}; max |v| = {vmax:.3g} m/s, max |a| = {amax:.3g} m/s^2)"
+                f"(limit of {which}; max |v| = {vmax:.3g} m/s, max |a| = {amax:.3g} m/s^2)",
+                dt,
+                which,
             )
         return dt
 
@@ -370,7 +382,10 @@ class Simulation:
         while st.time < end - eps:
             if st.time + st.dt > end:
                 st.dt = end - st.time
-            self.step()
+            try:
+                self.step()
+            except PhysicsError as exc:
+                raise Diverged(f"{exc} (t = {st.time:.6g} s, step {st.step})") from None
             if observer is not None:
                 info = StepInfo(st.time, st.step, st.dt, st.particle_count())
                 if observer(info) is False:

@@ -156,6 +156,26 @@ def test_validate_refuses_an_empty_body():
     assert "holds no particle" in result.output
 
 
+@pytest.mark.parametrize("command", ["validate", "run"])
+def test_dt_min_above_the_first_stable_step_is_a_case_error(command, tmp_path):
+    """The dam break's first stable step is 5.2e-5 s: a dt_min of 9e-4 s (below dt_max)
+    is a fault of the case (exit 2, naming time.dt_min), not a divergence (exit 3)."""
+    args = [command, DEFAULT_CASE, "--set", "time.dt_min=9e-4"]
+    result = invoke(*args, *(["-o", tmp_path / "run", "-q"] if command == "run" else []))
+    assert_usage_error(result, "time.dt_min")
+    assert "above the stable time step of the initial state, 5.2e-05 s" in result.output
+
+
+def test_a_body_partly_outside_the_domain_is_warned_with_its_loss():
+    """The dam break's column raised to 0.6 m in a domain 0.4 m high: 1,400 of its 4,172
+    particles (its 50 rows above 0.4 m, 28 wide at dx = 4 mm) lie outside and are lost."""
+    result = invoke("validate", DEFAULT_CASE, "--set", "bodies[0].shape.max=[0.114, 0.6]")
+    assert result.exit_code == 0, result.output
+    assert "bodies[0] (column): 1400 of its 4172 particles lie outside the domain" in (
+        result.output
+    )
+
+
 # ---------------------------------------------------------------------------- run and its outputs
 
 
