@@ -8,21 +8,26 @@
 # Weber number of 3.5 (at their rise velocity: above 4.8 mm), and leave at the free
 # surface, where they are counted.
 # Shows: the sparger's plume; small bubbles catching up with the slower large ones and
-#   merging, the merged ones splitting again, a size distribution of 2 to about 4 mm;
-#   the first bubbles reach the surface at 1.25 s, then the count in the column levels
-#   off at 120-150 (probes/totals.csv: bubbles, gas_volume, escaped_bubbles).
-# Measured to t = 3 s: 600 bubbles emitted, 3,157 merges, 2,781 splits, 98 escaped,
-#   126 in the column (a quarter above 3 mm, the largest 4.2 mm), rising at 0.23-0.30
-#   m/s; the gas volume in the column levels off at 1.2-1.3e-6 m^3 (per metre of depth).
+#   merging, the merged ones splitting again, a size distribution of 2 to about 5 mm;
+#   the first bubbles reach the surface at 1.3 s, then the count in the column levels
+#   off at 100-140 (probes/totals.csv: bubbles, gas_volume, escaped_bubbles).
+# Measured to t = 3 s: 599 bubbles emitted, 2,179 merges, 1,784 splits, 96 escaped,
+#   108 in the column (a quarter above 3 mm, the largest 4.9 mm), rising at 0.22-0.30
+#   m/s; the gas in the column levels off at 2.5-2.6e-4 m^3 per metre of depth.
 # 2D: the bubbles are spheres whose centres move in the plane; each stands for a row of
-#   bubbles 1 m apart along z, so their drag on the water (per metre of depth) is small:
-#   the water stays nearly at rest and the plume stays 2.5 cm wide.
-# Size: 3,200 fluid and 714 wall particles at spacing 0.005 m; the bubbles (2-4 mm)
+#   bubbles 5 mm apart along z (bubbles.row_spacing, default the particle spacing), 200
+#   per metre of depth. That is still only about 1 % gas in the plume: its pull on the
+#   water (1.0 N per metre of depth at 0.6 s) drives the water in the plume up at
+#   0.7 mm/s on average over 2-3 s, below the water's own settling noise (at most 3 cm/s
+#   by 3 s), and the plume stays 2.2 cm wide. `--set bubbles.row_spacing=0.0005` (ten
+#   times the gas per metre) drives the plume's water at 7 cm/s by 0.6 s.
+# Size: 3,200 fluid and 714 wall particles at spacing 0.005 m; the bubbles (2-5 mm)
 #   are below a spacing (the point-bubble model samples the water around each).
-# Expected runtime: about 3-4 minutes to t = 3 s, 37,000 steps (183 s and 219 s
-#   measured with 1 numba thread on a busy 2-core machine, compile included).
+# Expected runtime: about 3-4 minutes to t = 3 s, 37,000 steps (218 s of stepping,
+#   223 s in all, measured with 1 numba thread on a busy 2-core machine).
 # Production resolution: `--set particles.spacing=0.0025` (4x the particles, 2x the
-#   steps); `--end 10` for a steady plume.
+#   steps; the rows then default 2.5 mm apart, twice the gas per metre of depth: add
+#   `--set bubbles.row_spacing=0.005` to keep it); `--end 10` for a steady plume.
 # Look at: the frames in ParaView (runs/bubble_column_2d/bubble_column_2d.pvd: the
 #   water, part 0, and the bubbles, part 2, frames/bubble_column_2d_bubbles_*.vtu, as
 #   Point Gaussian scaled by `diameter`), or `sphcli postprocess render

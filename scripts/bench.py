@@ -1,8 +1,9 @@
 #!/usr/bin/env python
 """Benchmarks of the sphcli solver (issue 5), against the yardstick of the same run.
 
-usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,m,h,r,b,c,g,s,d,f] [--json FILE]
-                               [--stability] [--no-startup] [--no-tts] [--loop-seconds S]
+usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,m,h,r,b,c,g,p,s,d,f]
+                               [--json FILE] [--stability] [--no-startup] [--no-tts]
+                               [--loop-seconds S]
 
 Cases
   a  2D dam break (PySPH geometry): a 1 m x 2 m water column in a 4 m x 4 m tank open
@@ -25,6 +26,13 @@ Cases
      (physics/grains.py), dx = 0.0169 (about 10^5 fluid particles): the grain coupling
      phase (sampling the fluid at the grains, drag and buoyancy, the reaction on the
      fluid) against the rest of the step (target: at most 0.30)
+  p  case c with 10^4 air bubbles of 2 mm (physics/bubbles.py) born at rest in the
+     first step in the water block's lower part, dx = 0.0169 (about 10^5 fluid
+     particles), coalescence on: the bubble share, the ``bubbles`` phase (sampling
+     the fluid at the bubbles, the drag-implicit update, the reaction on the fluid)
+     plus the module's ``correct`` (collisions, coalescence, walls; timed apart, it
+     runs inside ``integrate``), against the rest of the step, the fluid step
+     (target: at most 0.30)
   s  3D elastoplastic solid: a 0.12 m steel cube (E = 200 GPa, nu = 0.3, yield 250 MPa,
      H = 1 GPa) spinning, shearing and compressing (v = (50 y', -50 x' + 20 z', -100 z')
      about its centre, 1/s), no walls, no gravity; dx = 0.004 (27,000 particles). Its
@@ -40,7 +48,7 @@ Cases
   f  case s as water (c_s = 20 m/s, mu = 1e-3, v = (y', -x', 0)): the fluid pass of the
      same 3D lattice
   quick sizes: a at dx = 0.02 (6,818), b at dx = 0.038 (39,200), c at 30k and 100k,
-     g at 30k (with 10^4 grains), r at dx = 0.02 (7,022), s, d and f at dx = 0.006
+     g and p at 30k (with 10^4 grains, bubbles), r at dx = 0.02 (7,022), s, d and f at dx = 0.006
      (8,000)
 
 Every measurement runs in a fresh subprocess (this script with ``--child``): the case
@@ -104,6 +112,7 @@ PHASES = (
     "damage",
     "rigid",
     "grains",
+    "bubbles",
     "integrate",
     "reorder",
 )
@@ -117,6 +126,7 @@ PHASE_LABELS = {
     "damage": "damage (flaws, growth)",
     "rigid": "rigid bodies (forces, contact)",
     "grains": "grain coupling (sample, drag, reaction)",
+    "bubbles": "bubble coupling (sample, drag, reaction)",
     "integrate": "integration (with the grains' sub-steps)",
     "reorder": "reorder",
     "other": "other (dt, exits, python)",
@@ -316,6 +326,48 @@ def case_g(dx: float, end: float = 1.0, grains: int = 10_000) -> dict:
     return data
 
 
+def case_p(dx: float, end: float = 1.0, bubbles: int = 10_000) -> dict:
+    """Case c with ``bubbles`` air bubbles of 2 mm, all born at rest in the first step
+    (an emitter of ``bubbles`` / 1 ns for 1 ns) in the water block's lower part: the
+    coupled step and the bubbles' share of it (the ``bubbles`` phase and the module's
+    ``correct``, which ``measure`` times apart)."""
+    data = case_c(dx, end)
+    data["name"] = "bench_tank_3d_bubbles"
+    data["description"] = "benchmark case p: case c with bubbles"
+    data["bubbles"] = {
+        "gas": {"density": 1.2, "surface_tension": 0.0728},
+        "drag": "tomiyama_pure",
+        "emitters": [
+            {
+                "name": "burst",
+                "region": {"type": "box", "min": [0.05, 0.05, 0.05], "max": [0.55, 0.95, 0.35]},
+                "rate": bubbles / 1.0e-9,
+                "diameter": 0.002,
+                "stop": 1.0e-9,
+            }
+        ],
+        "coalescence": True,
+        "seed": 1,
+    }
+    return data
+
+
+def _time_bubble_correct(sim) -> None:
+    """Time the bubble module's ``correct`` (inside the loop's ``integrate`` phase) into
+    ``sim.timers["bubbles_correct"]``, cleared with the loop's timers."""
+    module = sim.module("bubbles")
+    if module is None:
+        return
+    plain = module.correct
+
+    def timed(s, dt):
+        ts = time.perf_counter()
+        plain(s, dt)
+        s.timers["bubbles_correct"] += time.perf_counter() - ts
+
+    module.correct = timed
+
+
 def _cube(dx: float, end: float, material: dict, velocity: list[str]) -> dict:
     """A 0.12 m cube of ``material`` moving with ``velocity`` about its centre, alone."""
     return {
@@ -378,6 +430,7 @@ CASE_BUILDERS = {
     "b": case_b,
     "c": case_c,
     "g": case_g,
+    "p": case_p,
     "s": case_s,
     "d": case_d,
     "f": case_f,
@@ -390,6 +443,7 @@ CASE_TITLES = {
     "b": "3D SPHERIC bm 2",
     "c": "3D tank (scaling)",
     "g": "3D tank with 10^4 grains (coupling)",
+    "p": "3D tank with 10^4 bubbles (coupling)",
     "s": "3D elastoplastic cube",
     "d": "3D damaged cube (case s, brittle)",
     "f": "3D fluid cube (case s as water)",
@@ -410,6 +464,7 @@ SIZES = {
             ("c", "~1M", 0.0085, 1_004_996),
         ],
         "g": [("g", "1e5 fluid, 1e4 grains", 0.0169, 130_000)],
+        "p": [("p", "1e5 fluid, 1e4 bubbles", 0.0169, 130_000)],
         "s": [("s", "dx=0.004", 0.004, 27_000)],
         "d": [("d", "dx=0.004", 0.004, 27_000)],
         "f": [("f", "dx=0.004", 0.004, 27_000)],
@@ -422,6 +477,7 @@ SIZES = {
         "b": [("b", "~40k", 0.038, 39_200)],
         "c": [("c", "~30k", 0.032, 31_480), ("c", "~100k", 0.02, 101_208)],
         "g": [("g", "~30k", 0.032, 31_480)],
+        "p": [("p", "~30k", 0.032, 31_480)],
         "s": [("s", "dx=0.006", 0.006, 8_000)],
         "d": [("d", "dx=0.006", 0.006, 8_000)],
         "f": [("f", "dx=0.006", 0.006, 8_000)],
@@ -535,6 +591,7 @@ def measure(
     }
     t0 = time.perf_counter()
     sim = build(spec)
+    _time_bubble_correct(sim)
     rec["build_seconds"] = time.perf_counter() - t0
     st = sim.state
     rec["dimensions"] = st.dim
@@ -597,6 +654,9 @@ def measure(
         rec["particle_steps_per_second_fastest_tenth"] = (
             psteps / len(per_step) / rec["step_seconds_fastest_tenth"]
         )
+    if "bubbles_x" in st.extra:
+        rec["bubbles"] = len(st.extra["bubbles_x"])
+        rec["bubble_correct_seconds"] = float(sim.timers.get("bubbles_correct", 0.0))
     timers = {k: float(sim.timers.get(k, 0.0)) for k in PHASES}
     timers["other"] = max(0.0, loop - sum(timers.values()))
     rec["breakdown"] = {
@@ -1236,6 +1296,13 @@ def analyse(result: dict, max_threads: int) -> None:
         coupling = rg["breakdown"]["grains"]["seconds"]
         share = coupling / max(rg["loop_seconds"] - coupling, 1e-300)
         target(f"g: grain coupling / rest of the step ({t} thr)", "<= 0.30", share, share <= 0.3)
+    rp = rec("p", t)
+    if rp and rp.get("breakdown") and rp.get("loop_seconds") and rp.get("steps"):
+        bubbles = rp["breakdown"]["bubbles"]["seconds"] + rp["bubble_correct_seconds"]
+        step = rp["loop_seconds"] / rp["steps"]
+        target(f"p: coupled step, {rp['bubbles']} bubbles ({t} thr) [s]", "-", step, True)
+        share = bubbles / max(rp["loop_seconds"] - bubbles, 1e-300)
+        target(f"p: bubbles / rest of the step ({t} thr)", "<= 0.30", share, share <= 0.3)
     tts = result.get("time_to_solution")
     if tts and tts.get("wall_seconds") is not None:
         target(
@@ -1407,8 +1474,8 @@ def main(argv: list[str] | None = None) -> int:
     )
     ap.add_argument(
         "--cases",
-        default="a,m,h,r,b,c,g,s,d,f",
-        help="cases to run, comma-separated (a,m,h,r,b,c,g,s,d,f)",
+        default="a,m,h,r,b,c,g,p,s,d,f",
+        help="cases to run, comma-separated (a,m,h,r,b,c,g,p,s,d,f)",
     )
     ap.add_argument("--json", type=Path, help="write the records and derived numbers here")
     ap.add_argument("--stability", action="store_true", help="also run case a to t = 2 s")

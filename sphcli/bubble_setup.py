@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from sphcli.case.bubbles import bubble_parameters
+from sphcli.case.bubbles import bubble_parameters, row_spacing
 from sphcli.case.loader import case_error
 from sphcli.case.models import Case
 from sphcli.physics.bubbles import BubbleModule, BubbleSystem, wall_sites
@@ -47,14 +47,14 @@ def _nucleation_bodies(case: Case) -> list[int]:
 def nucleation_sites(case: Case, wall) -> tuple:
     """The physics/bubbles.NucleationSites of every ``nucleation`` entry, from the wall
     particles' rest positions and normals (module docstring)."""
-    dim = case.dimensions
     dx = case.particles.spacing
+    rows = row_spacing(case)
     sites = []
     for k, index in enumerate(_nucleation_bodies(case)):
         site = case.bubbles.nucleation[k]
         mine = wall["body"] == index
         particles = (wall["x0"][mine], wall["normal0"][mine], wall["depth"][mine])
-        made = wall_sites(site.body, particles, dx, dim, site.rate_per_area, site.diameter)
+        made = wall_sites(site.body, particles, dx, rows, site.rate_per_area, site.diameter)
         if not len(made.areas):
             raise case_error(
                 case,

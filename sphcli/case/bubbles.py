@@ -4,8 +4,8 @@ collisions, coalescence, breakup, emitters).
 
 ``bubble_checks`` runs in ``Case``'s model validator: a liquid (a fluid material with a
 constant viscosity), emitter names unique, boxes of the case's dimension inside the
-domain, stop after start, nucleation on wall bodies. ``bubble_parameters`` turns the
-keys into physics/bubbles.BubbleParameters.
+domain, stop after start, nucleation on wall bodies, ``row_spacing`` only in 2D.
+``bubble_parameters`` turns the keys into physics/bubbles.BubbleParameters.
 
 The emitter region is a box of its own model rather than models.BoxShape: models.py
 imports this file, as it does case/moorings.py.
@@ -47,7 +47,9 @@ class BubbleEmitter(CaseModel):
 
     name: Name = Field(description="unique emitter name")
     region: EmitterBox = Field(description="where the bubbles are born (inside the domain)")
-    rate: PositiveFloat = Field(description="bubbles per second [1/s]")
+    rate: PositiveFloat = Field(
+        description="bubbles per second [1/s] (2D: rows of spheres along z, bubbles.row_spacing)"
+    )
     diameter: PositiveFloat = Field(description="bubble diameter at birth [m]")
     start: NonNegativeFloat = Field(default=0.0, description="first emission [s]; default 0")
     stop: PositiveFloat | None = Field(
@@ -66,8 +68,8 @@ class Nucleation(CaseModel):
 
     body: Name = Field(description="the wall body whose surface nucleates bubbles")
     rate_per_area: PositiveFloat = Field(
-        description="bubbles per second per unit area [1/(s m^2)] (2D: per metre of wall"
-        " and metre of depth)"
+        description="bubbles per second per unit area [1/(s m^2)] (2D: spheres per metre"
+        " of wall and metre of depth, born as rows of bubbles.row_spacing)"
     )
     diameter: PositiveFloat = Field(description="bubble diameter at departure [m]")
 
@@ -104,7 +106,8 @@ class Bubbles(CaseModel):
         default=0.5,
         gt=0.0,
         le=1.0,
-        description="restitution of bubble-bubble bounces, in (0, 1] [-]; default 0.5",
+        description="restitution of the bounces off other bubbles, walls and grains, in"
+        " (0, 1] [-]; default 0.5",
     )
     breakup_weber: PositiveFloat | None = Field(
         default=None,
@@ -116,6 +119,13 @@ class Bubbles(CaseModel):
     )
     seed: int = Field(
         default=0, ge=0, description="seed of the emitters' placement generator; default 0"
+    )
+    row_spacing: PositiveFloat | None = Field(
+        default=None,
+        description="2D only: each bubble stands for a row of spheres this far apart along"
+        " z [m], so its drag on the liquid and its gas per metre of depth are those of"
+        " 1 / row_spacing spheres (an emitter's rate is rows per second); default the"
+        " particle spacing",
     )
 
 
@@ -149,6 +159,14 @@ def bubble_checks(case: Case) -> list[tuple[Loc, str]]:
         return []
     errors: list[tuple[Loc, str]] = []
     dim = case.dimensions
+    if dim == 3 and bubbles.row_spacing is not None:
+        errors.append(
+            (
+                ("bubbles", "row_spacing"),
+                "row_spacing is for 2D cases only (there a bubble stands for a row of"
+                " spheres along z); in 3D each bubble is one sphere: remove it",
+            )
+        )
     _, reason = liquid_material(case)
     if reason is not None:
         errors.append((("bubbles", "liquid"), reason))
@@ -198,6 +216,15 @@ def bubble_checks(case: Case) -> list[tuple[Loc, str]]:
     return errors
 
 
+def row_spacing(case: Case) -> float | None:
+    """The spacing along z [m] of the row of spheres a 2D bubble stands for (``row_spacing``,
+    default the particle spacing); None in 3D."""
+    if case.dimensions == 3:
+        return None
+    spacing = case.bubbles.row_spacing
+    return case.particles.spacing if spacing is None else spacing
+
+
 def bubble_parameters(case: Case, sites: tuple = ()) -> BubbleParameters:
     """The physics/bubbles.BubbleParameters of a validated case with bubbles, the
     emitters' boxes padded to 3 components; ``sites`` are the NucleationSites of
@@ -235,6 +262,7 @@ def bubble_parameters(case: Case, sites: tuple = ()) -> BubbleParameters:
         coalescence_velocity=math.inf if b.coalescence_velocity is None else b.coalescence_velocity,
         restitution=b.restitution,
         breakup_weber=math.inf if b.breakup_weber is None else b.breakup_weber,
+        row_spacing=row_spacing(case),
         emitters=emitters,
         sites=tuple(sites),
     )

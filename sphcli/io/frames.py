@@ -429,6 +429,40 @@ def list_frames(run_dir: str | os.PathLike, name: str | None = None) -> list[tup
     return [(t, run_dir / f) for t, f in _read_pvd(pvd)]
 
 
+def _read_vtu(path) -> tuple[np.ndarray, dict, dict]:
+    """Points, point data and field data of a VTU file, read with meshio; a piece with
+    no points (a point set empty at that time: no bubbles born yet), which meshio cannot
+    read (it looks up the type of the first cell), is read by ``_read_empty_vtu``."""
+    try:
+        mesh = meshio.read(path, file_format="vtu")
+    except IndexError:
+        return _read_empty_vtu(path)
+    return mesh.points, dict(mesh.point_data or {}), dict(mesh.field_data)
+
+
+def _read_empty_vtu(path) -> tuple[np.ndarray, dict, dict]:
+    """A VTU of ``write_vtu``'s layout whose piece has no points: empty points and
+    point data, and the field data decoded (inline binary, a UInt64 byte count before
+    the data, ``_data_array``)."""
+    root = ET.parse(path).getroot()
+    piece = root.find("UnstructuredGrid/Piece")
+    if piece is None or piece.get("NumberOfPoints") != "0":
+        raise ValueError(f"{path}: meshio could not read it and it is not an empty piece")
+    dtypes = {name: dtype for dtype, name in _VTK_TYPES.items()}
+
+    def decode(element) -> np.ndarray:
+        raw = base64.b64decode(element.text or "")[8:]
+        data = np.frombuffer(raw, dtype=dtypes[element.get("type")])
+        components = int(element.get("NumberOfComponents", "1"))
+        return data.reshape(-1, components) if components > 1 else data
+
+    field_data = {
+        a.get("Name"): decode(a) for a in root.iterfind("UnstructuredGrid/FieldData/DataArray")
+    }
+    point_data = {a.get("Name"): decode(a) for a in piece.iterfind("PointData/DataArray")}
+    return np.zeros((0, 3)), point_data, field_data
+
+
 def read_frame(path: str | os.PathLike) -> tuple[float, dict[str, np.ndarray]]:
     """Read a frame: ``(time, arrays)`` with ``x`` (n, 3), ``kind`` and the point data.
 
@@ -436,26 +470,26 @@ def read_frame(path: str | os.PathLike) -> tuple[float, dict[str, np.ndarray]]:
     the ``TIME`` field data (NaN if the file has none); counters, where the file has
     them, come as ``arrays["_counters"]`` (name -> float).
     """
-    mesh = meshio.read(path, file_format="vtu")
+    points, point_data, field_data = _read_vtu(path)
     time = float("nan")
-    if "TIME" in mesh.field_data:
-        time = float(np.asarray(mesh.field_data["TIME"]).ravel()[0])
-    arrays = {"x": np.asarray(mesh.points, dtype=np.float64)}
-    for key, value in (mesh.point_data or {}).items():
+    if "TIME" in field_data:
+        time = float(np.asarray(field_data["TIME"]).ravel()[0])
+    arrays = {"x": np.asarray(points, dtype=np.float64)}
+    for key, value in point_data.items():
         arrays[key] = np.asarray(value)
     if "kind" not in arrays:
         arrays["kind"] = np.zeros(len(arrays["x"]), dtype=np.int64)
     counters = {
         key[len(COUNTER_PREFIX) :]: float(np.asarray(value).ravel()[0])
-        for key, value in mesh.field_data.items()
+        for key, value in field_data.items()
         if key.startswith(COUNTER_PREFIX)
     }
     if counters:
         arrays["_counters"] = counters
     bodies = {
-        entry: np.atleast_2d(np.asarray(mesh.field_data[key], dtype=float))
+        entry: np.atleast_2d(np.asarray(field_data[key], dtype=float))
         for key, (_, entry) in BODY_FIELD_DATA.items()
-        if key in mesh.field_data
+        if key in field_data
     }
     if bodies:
         arrays["_rigid"] = bodies

@@ -35,8 +35,8 @@ Probe types (CASE_FORMAT.md), columns after ``time``:
   (physics/damage.damaged_fraction; NaN where there are none or the snapshot lacks
   ``damage``); with grains, then ``grains``, their count (the state's counter); with
   bubbles, then ``bubbles`` (their count), ``gas_volume`` (the gas in them [m^3]; in 2D
-  their spheres' volume) and ``escaped_bubbles`` (how many have left at the free
-  surface or the domain since the start): the state's counters
+  per metre of depth, physics/bubbles.py "2D") and ``escaped_bubbles`` (how many have
+  left at the free surface or the domain since the start): the state's counters
   (physics/bubbles.BUBBLE_COUNTERS).
 - ``body``: mean position c [m] and velocity [m/s] of the body's particles, the sum of
   their ``force`` array [N] and its torque about c [N m] (NaN where no set has

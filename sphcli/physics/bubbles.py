@@ -55,6 +55,47 @@ the volume-weighted centre with the volume-weighted velocity (gas volume, mass a
 momentum conserved to round-off); otherwise they bounce as hard spheres with
 restitution e (masses proportional to V, so the gas momentum is conserved exactly).
 
+Walls and grains (``bubble_walls``, ``bubble_grains``, last in the step, after the
+bubble-bubble collisions, whose merges and splits may reach into a wall): hard,
+frictionless contacts. A bubble of radius R sees the wall particles k within R + dx of
+its centre (at most a cell of the fluid's grid, 2 h: a bubble over 2 (2 h - dx) wide
+finds its walls late), each giving the distance of the centre from the surface in
+front of it, s_k (x - x_k) . n_k - d_k (side s_k and depth d_k of
+physics/boundary.wall_side), and
+groups them into planes as the grains do (physics/grains.py, "Walls": groups of
+normals within 10 degrees, weight (1 - r^2 / reach^2)^2, the heaviest groups more than
+45 degrees apart, up to three: a box's corner; a plane counts only where a particle of
+its first layer lies within sqrt((R + dx / 2)^2 + (dim - 1) (dx / 2)^2) of the centre).
+At a plane of normal n_w, distance h < R and velocity v_w (the weighted mean of its
+particles', for moving walls), the bubble is put back onto the surface,
+x <- x + (R - h) n_w, and its approach v_n = (v - v_w) . n_w < 0 turns into -e v_n
+(restitution e, ``restitution``) if the bubble was clear of the plane at the start of
+the step (h - dt v_n > 1e-6 R, ``TOUCHING``), and into 0 if it was touching already:
+it slides along the surface. The second rule is what lets a bubble come to rest under
+a plate: its buoyancy brings it back against the plate in every step, and a rebound
+from a contact that was there already would make it jitter at e times the speed it
+gained in the step. A bubble that arrives from clear liquid bounces (a 2 mm bubble at
+0.29 m/s under a plate, at e = 0.5 and steps of 1 ms: 4 times in 22 ms, then it rests;
+tests/unit/test_bubbles.py). On a flat face the plane is exact; near a face's edge,
+where the wall normals fan out, the fit is off by a little (a bubble 3.4 mm from a
+block's edge rested 4.8e-7 m, 3e-4 R, into it; tests/regression/test_restart_bubbles.py).
+
+A grain's sphere (centre x_s, radius R_s, velocity v_s, of a grain of mass M,
+world inverse inertia I^-1 = R_q diag(1 / I_k) R_q^T and arm a = x_s - x_g) and a bubble
+closer than R + R_s collide along n = (x - x_s) / |x - x_s| as two hard spheres: the
+bubble is put back to touching, x <- x + (R + R_s - |x - x_s|) n (the grain is left
+where it is), and when they approach, v_n = (v - v_s) . n < 0, they exchange the impulse
+
+    J = -(1 + e) v_n / (1 / m_b + 1 / M + (a x n) . I^-1 (a x n)),   m_b = (rho_g + C_am rho_l) V
+
+(e as at the walls, 0 for a resting contact): the bubble's velocity gains J n / m_b, the
+grain's -J n / M, its angular momentum -J a x n and its angular velocity
+-J I^-1 (a x n), and every sphere of the grain the velocity of that change, so linear
+and angular momentum are conserved to round-off (the bubble's inertia m_b is what its
+equation of motion moves: its gas and its added mass). Neither contact is periodic,
+as the bubbles' own are not; impacts (not resting contacts) are counted with the
+bounces (``BOUNCED``).
+
 Breakup (``split_bubbles``): a bubble with We = rho_l |w|^2 d / sigma above the critical
 Weber number splits into two of V / 2 (exact in floating point) and the parent's
 velocity, side by side across w in the x-y plane (along x when w is along z), their
@@ -73,6 +114,18 @@ each bubble at a site drawn by area, touching the wall. Phases, generator words 
 counters live in the ``BubbleState`` (``state.extra`` in a run), so a restart emits
 the same bubbles at the same places, bit for bit.
 
+2D: a bubble is a sphere whose centre moves in the x-y plane, and stands for a row of
+such spheres a spacing s (``row_spacing``, default the particle spacing) apart along z,
+all moving alike: 1 / s spheres per metre of depth. Its reaction on the liquid per
+metre of depth (the fluid's masses are per metre in 2D) is that of the row, -V (f_D +
+f_am) / s [N/m], and the gas per metre of depth is sum V / s [m^3/m]. Two rows merge
+sphere by sphere (V = V_i + V_j) and split into two rows of V / 2, so coalescence and
+breakup keep the gas per metre to round-off; an emitter's rate counts rows, and a
+nucleation site of length l in the plane stands for the area l s. With s of the order
+of the particle spacing the void fraction a row makes in the liquid around it,
+V / (s dx^2), is what one such bubble per fluid particle makes in 3D, V / dx^3; with
+s = 1 m (one bubble per metre of depth) the liquid would hardly feel them.
+
 Escape: bubbles the caller finds out of the liquid (above a surface height, or with the
 fluid's kernel less than half covered) are removed; their number and gas volume are
 counted.
@@ -81,12 +134,14 @@ counted.
 tests do); ``BubbleModule`` puts it on the module seam with the fluid sampled and the
 reactions scattered by physics/dispersed.py.
 
-Measured (NUMBA_NUM_THREADS=1, on a 2-core machine shared with other work, so +-50 %),
-3D, 9,080 bubbles of 0.5-2 mm (after 937 merges) in 97,336 fluid particles at
-dx = 2 mm: ``BubbleModule.rates`` 75-190 ms per step, of which dispersed.sample_fluid
-67 ms, dispersed.scatter_reaction 67 ms and the drag-implicit update 1-3 ms;
-``correct`` 15 ms (the collisions; 3 ms for 9,000 bubbles of at most 2 mm: the cells
-are as wide as the largest bubble).
+Measured (scripts/bench.py case p, NUMBA_NUM_THREADS=1, on a 2-core machine shared
+with other work, so +-50 %): 10^4 bubbles of 2 mm in 99,828 fluid particles (156,399
+with the walls) at dx = 16.9 mm, 3D: ``BubbleModule.rates`` 47-81 ms per step, of
+which dispersed.sample_fluid 33-58 ms, dispersed.scatter_shared 19-35 ms (one sweep:
+the kernel sums are the sample's) and the drag-implicit update 1-3 ms; ``correct``
+4-7 ms (collisions 2 ms; the walls only for bubbles next to one); against the rest of
+the step (0.17-0.27 s) the bubbles' share is 0.30-0.32 (0.302, 0.304, 0.302, 0.324 in
+four runs; 0.38 with the two-sweep scatter), at the issue's target of 0.30.
 """
 
 from __future__ import annotations
@@ -95,9 +150,16 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
-from sphcli.physics.dispersed import RHO, VELOCITY, sample_fluid, scatter_reaction
+from sphcli.physics.dispersed import RHO, VELOCITY, sample_fluid, scatter_shared
+from sphcli.physics.grains import (
+    ALIGNED,
+    SAME_PLANE,
+    face_touch2,
+    quaternion_rotation,
+    wall_planes,
+)
 from sphcli.physics.module import PhysicsModule
 from sphcli.solver.neighbours import CellList
 
@@ -107,6 +169,12 @@ DRAG_CLOSURES = {"schiller_naumann": 0, "tomiyama_pure": 1, "tomiyama_contaminat
 #: entries of ``BubbleState.counts``
 NEXT_ID, EMITTED, ESCAPED, MERGED, SPLIT, BOUNCED = range(6)
 COUNT_NAMES = ("next_id", "emitted", "escaped", "merged", "split", "bounced")
+
+#: wall planes per bubble (three: a box's corner)
+WALL_PLANES = 3
+#: a bubble whose gap to a wall or grain at the start of the step was below this
+#: fraction of its radius was touching it: it slides rather than bounces
+TOUCHING = 1e-6
 
 #: the gap between the surfaces of the two halves of a split bubble, in daughter
 #: diameters [-] (module docstring, "Breakup")
@@ -235,34 +303,23 @@ def advance_bubbles(x, v, volume, liquid, consts, closure, dt, reaction):
 
 
 @njit(cache=True)
-def bubble_contacts(x, v, volume, alive, params, tally):
-    """Bubble-bubble collisions and coalescence (module docstring), in place.
-
-    ``params`` = (coalesce (bool), critical approach velocity [m/s] (inf: any),
-    restitution e [-]); a merged bubble's partner gets ``alive`` False. The cell list
-    is dense over the bubbles' bounding box, with cells at least the largest diameter
-    wide and widened (by 1.5 at a time) until there are at most 8 n + 64 of them, so a
-    few bubbles spread far apart cost no memory. Pairs are taken in a fixed order (by
-    index i, then j > i in cell order), so the result is reproducible; a bubble grown
-    by a merge meets new neighbours in the next step. ``tally`` (2,) gains the merges
-    and the bounces."""
-    n = len(volume)
-    if n < 2:
-        return
-    radius = np.empty(n)
-    for i in range(n):
-        radius[i] = 0.5 * (6.0 / math.pi * volume[i]) ** (1.0 / 3.0)
+def dense_cells(x, cell, cap):
+    """A dense cell list of the points x (n, 3) over their bounding box: cells at least
+    ``cell`` wide, widened by 1.5 at a time until there are at most ``cap`` of them (so
+    a few points spread far apart cost no memory). Returns (lo (3,), the cell width,
+    ncell (3,), each point's cell coordinates (n, 3), start, order): the points of flat
+    cell c = cx + ncell_x (cy + ncell_y cz) are order[start[c]:start[c + 1]]."""
+    n = x.shape[0]
     lo = np.empty(3)
     extent = np.empty(3)
     for k in range(3):
         lo[k] = x[:, k].min()
         extent[k] = x[:, k].max() - lo[k]
-    cell = 2.0 * radius.max()
     ncell = np.empty(3, dtype=np.int64)
     while True:
         for k in range(3):
             ncell[k] = int(extent[k] / cell) + 1
-        if ncell[0] * ncell[1] * ncell[2] <= 8 * n + 64:
+        if ncell[0] * ncell[1] * ncell[2] <= cap:
             break
         cell *= 1.5
     coords = np.empty((n, 3), dtype=np.int64)
@@ -271,7 +328,7 @@ def bubble_contacts(x, v, volume, alive, params, tally):
         for k in range(3):
             coords[i, k] = min(int((x[i, k] - lo[k]) / cell), ncell[k] - 1)
         key[i] = coords[i, 0] + ncell[0] * (coords[i, 1] + ncell[1] * coords[i, 2])
-    # counting sort: the bubbles of cell c are order[start[c]:start[c + 1]]
+    # counting sort
     start = np.zeros(ncell[0] * ncell[1] * ncell[2] + 1, dtype=np.int64)
     for i in range(n):
         start[key[i] + 1] += 1
@@ -282,6 +339,26 @@ def bubble_contacts(x, v, volume, alive, params, tally):
     for i in range(n):
         order[fill[key[i]]] = i
         fill[key[i]] += 1
+    return lo, cell, ncell, coords, start, order
+
+
+@njit(cache=True)
+def bubble_contacts(x, v, volume, alive, params, tally):
+    """Bubble-bubble collisions and coalescence (module docstring), in place.
+
+    ``params`` = (coalesce (bool), critical approach velocity [m/s] (inf: any),
+    restitution e [-]); a merged bubble's partner gets ``alive`` False. The cell list
+    (``dense_cells``) has cells at least the largest diameter wide and at most 8 n + 64
+    of them. Pairs are taken in a fixed order (by index i, then j > i in cell order),
+    so the result is reproducible; a bubble grown by a merge meets new neighbours in
+    the next step. ``tally`` (2,) gains the merges and the bounces."""
+    n = len(volume)
+    if n < 2:
+        return
+    radius = np.empty(n)
+    for i in range(n):
+        radius[i] = 0.5 * (6.0 / math.pi * volume[i]) ** (1.0 / 3.0)
+    _, _, ncell, coords, start, order = dense_cells(x, 2.0 * radius.max(), 8 * n + 64)
     for i in range(n):
         for dz in range(-1, 2):
             cz = coords[i, 2] + dz
@@ -336,6 +413,185 @@ def _collide_pair(i, j, x, v, volume, radius, alive, params, tally):
         v[i, k] -= impulse / volume[i] * normal[k]
         v[j, k] += impulse / volume[j] * normal[k]
     tally[1] += 1
+
+
+@njit(cache=True, inline="always")
+def _restitution(gap_before, radius, restitution, touching):
+    """The restitution of a contact whose gap at the start of the step was
+    ``gap_before`` [m]: e for an impact, 0 for a bubble that was already touching,
+    within ``touching`` of its radius (it slides, held against the surface by its
+    buoyancy; module docstring, "Walls and grains")."""
+    return restitution if gap_before > touching * radius else 0.0
+
+
+@njit(parallel=True, cache=True)
+def bubble_walls(x, v, radius, which, walls, cells, grid, consts, hits):
+    """Bubble-wall contacts (module docstring, "Walls and grains"), in place; gathers
+    only, parallel over the bubbles.
+
+    x, v (n, 3) [m, m/s] after the step's move; radius (n,) [m]; ``which`` the indices
+    of the bubbles to look at (those with a wall particle within a cell); ``walls`` = (x, v,
+    normal, depth, back) of the wall particles (m, dim); ``cells`` = (each bubble's cell
+    on the fluid ``grid``, cell_start, cell_order of the walls); ``consts`` = (the
+    wall particles' spacing dx [m], the largest reach (a cell of the grid) [m], the
+    planes kept per bubble, the cosines ``ALIGNED`` and ``SAME_PLANE``, restitution e
+    [-], ``TOUCHING``, dt [s]); ``hits`` (n,) int64 gains each bubble's impacts (not
+    the resting contacts)."""
+    cell_of = cells[0]
+    extra, cap, slots, aligned, same_plane, restitution, touching, dt = consts
+    dim = walls[0].shape[1]
+    planes_consts = (slots, aligned, same_plane)
+    for q in prange(which.shape[0]):
+        i = which[q]
+        ri = radius[i]
+        chosen, planes, wsum, hsum, nsum, vsum, nearest = wall_planes(
+            i, x, cell_of[i], ri, min(ri + extra, cap), walls, cells[1:], grid, planes_consts
+        )
+        # a face the bubble touches has a particle of its first layer (dx / 2 behind it,
+        # dx apart) within this distance of the centre; the tangent planes of a convex
+        # wall's farther groups have none
+        touch2 = face_touch2(ri, 2.0 * extra, dim)
+        for p in range(planes):
+            c = chosen[p]
+            nlen = math.sqrt(nsum[c, 0] ** 2 + nsum[c, 1] ** 2 + nsum[c, 2] ** 2)
+            if wsum[c] <= 0.0 or nlen <= 0.0 or nearest[c] > touch2:
+                continue
+            h = hsum[c] / wsum[c]
+            if h >= ri:
+                continue
+            nx = nsum[c, 0] / nlen
+            ny = nsum[c, 1] / nlen
+            nz = nsum[c, 2] / nlen
+            ux = v[i, 0] - vsum[c, 0] / wsum[c]
+            uy = v[i, 1] - vsum[c, 1] / wsum[c]
+            uz = v[i, 2] - vsum[c, 2] / wsum[c]
+            vn = ux * nx + uy * ny + uz * nz
+            x[i, 0] += (ri - h) * nx
+            x[i, 1] += (ri - h) * ny
+            x[i, 2] += (ri - h) * nz
+            if vn < 0.0:
+                e = _restitution(h - ri - dt * vn, ri, restitution, touching)
+                v[i, 0] -= (1.0 + e) * vn * nx
+                v[i, 1] -= (1.0 + e) * vn * ny
+                v[i, 2] -= (1.0 + e) * vn * nz
+                if e > 0.0:
+                    hits[i] += 1
+
+
+@njit(cache=True)
+def bubble_grains(x, v, radius, mass, spheres, grains, consts, hits):
+    """Bubble-grain contacts (module docstring, "Walls and grains"), in place, serial
+    (a grain takes the impulses of every bubble that meets it).
+
+    x, v (n, 3) [m, m/s] of the bubbles after the step's move, radius (n,) [m], mass
+    (n,) their inertia (rho_g + C_am rho_l) V [kg]; ``spheres`` = (x, v (ns, dim), radius
+    (ns,), owner (ns,), body-frame offset (ns, 3)) of the grains' spheres; ``grains`` =
+    (first sphere of each grain (ng + 1), v (ng, dim), angular momentum L (ng, 3),
+    angular velocity w (ng, 3), quaternion q (ng, 4), mass (ng,), principal moments
+    (ng, 3)), updated with the spheres' velocities; ``consts`` = (restitution e,
+    ``TOUCHING``, dt); ``hits`` (n,) int64 gains each bubble's impacts."""
+    sx, sv, sradius, owner, offset = spheres
+    start, gv, momentum, w, quat, gmass, inertia = grains
+    restitution, touching, dt = consts
+    dim = sx.shape[1]
+    ns = sx.shape[0]
+    if ns == 0 or x.shape[0] == 0:
+        return
+    centres = np.zeros((ns, 3))
+    centres[:, :dim] = sx
+    lo, cell, ncell, coords, cstart, order = dense_cells(
+        centres, sradius.max() + radius.max(), 8 * ns + 64
+    )
+    arm = np.empty(3)
+    cross = np.empty(3)
+    inv = np.empty((3, 3))
+    d = np.empty(3)
+    u = np.empty(3)
+    n = np.empty(3)
+    dv = np.empty(3)
+    dl = np.empty(3)
+    dw = np.empty(3)
+    for i in range(x.shape[0]):
+        c0 = int(math.floor((x[i, 0] - lo[0]) / cell))
+        c1 = int(math.floor((x[i, 1] - lo[1]) / cell))
+        c2 = int(math.floor((x[i, 2] - lo[2]) / cell))
+        for dz in range(-1, 2):
+            cz = c2 + dz
+            if cz < 0 or cz >= ncell[2]:
+                continue
+            for dy in range(-1, 2):
+                cy = c1 + dy
+                if cy < 0 or cy >= ncell[1]:
+                    continue
+                first = max(c0 - 1, 0)
+                last = min(c0 + 1, ncell[0] - 1)
+                if first > last:
+                    continue
+                row = ncell[0] * (cy + ncell[1] * cz)
+                for slot in range(cstart[row + first], cstart[row + last + 1]):
+                    s = order[slot]
+                    for k in range(3):
+                        d[k] = x[i, k] - centres[s, k]
+                        u[k] = v[i, k] - (sv[s, k] if k < dim else 0.0)
+                    reach = radius[i] + sradius[s]
+                    dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
+                    if dist2 >= reach * reach or dist2 == 0.0:
+                        continue
+                    dist = math.sqrt(dist2)
+                    for k in range(3):
+                        n[k] = d[k] / dist
+                    vn = u[0] * n[0] + u[1] * n[1] + u[2] * n[2]
+                    for k in range(3):
+                        x[i, k] += (reach - dist) * n[k]
+                    if vn >= 0.0:
+                        continue
+                    g = owner[s]
+                    r = quaternion_rotation(quat[g])
+                    for a in range(3):
+                        arm[a] = r[a, 0] * offset[s, 0] + r[a, 1] * offset[s, 1]
+                        arm[a] += r[a, 2] * offset[s, 2]
+                    # the world inverse inertia R I^-1 R^T
+                    for a in range(3):
+                        for b in range(3):
+                            inv[a, b] = 0.0
+                            for m in range(3):
+                                inv[a, b] += r[a, m] * r[b, m] / inertia[g, m]
+                    cross[0] = arm[1] * n[2] - arm[2] * n[1]
+                    cross[1] = arm[2] * n[0] - arm[0] * n[2]
+                    cross[2] = arm[0] * n[1] - arm[1] * n[0]
+                    turn = 0.0
+                    for a in range(3):
+                        for b in range(3):
+                            turn += cross[a] * inv[a, b] * cross[b]
+                    e = _restitution(dist - reach - dt * vn, radius[i], restitution, touching)
+                    impulse = -(1.0 + e) * vn / (1.0 / mass[i] + 1.0 / gmass[g] + turn)
+                    if e > 0.0:
+                        hits[i] += 1
+                    for k in range(3):
+                        v[i, k] += impulse / mass[i] * n[k]
+                    # the grain takes -impulse n at its sphere's centre
+                    for a in range(3):
+                        dv[a] = -impulse / gmass[g] * n[a]
+                        dl[a] = -impulse * cross[a]
+                    for a in range(3):
+                        momentum[g, a] += dl[a]
+                        dw[a] = 0.0
+                        for b in range(3):
+                            dw[a] += inv[a, b] * dl[b]
+                        w[g, a] += dw[a]
+                    for k in range(dim):
+                        gv[g, k] += dv[k]
+                    for t in range(start[g], start[g + 1]):
+                        for a in range(3):
+                            arm[a] = r[a, 0] * offset[t, 0] + r[a, 1] * offset[t, 1]
+                            arm[a] += r[a, 2] * offset[t, 2]
+                        spin = (
+                            dw[1] * arm[2] - dw[2] * arm[1],
+                            dw[2] * arm[0] - dw[0] * arm[2],
+                            dw[0] * arm[1] - dw[1] * arm[0],
+                        )
+                        for k in range(dim):
+                            sv[t, k] += dv[k] + spin[k]
 
 
 # ---------------------------------------------------------------------------- emission
@@ -479,9 +735,10 @@ class Emitter:
 @dataclass(frozen=True, eq=False)
 class NucleationSites:
     """Bubbles of one diameter [m] departing from a wall surface at ``rate_per_area``
-    [1/(s m^2)] (2D: per metre of wall and of depth): its points (m, 3) [m], their unit
-    normals into the liquid and the area each stands for (m,) [m^2]. A bubble is born
-    touching its site, at points + d / 2 normals, at rest."""
+    [1/(s m^2)]: its points (m, 3) [m], their unit normals into the liquid and the area
+    each stands for (m,) [m^2] (2D: its length in the plane times the row spacing, so a
+    site bears rows). A bubble is born touching its site, at points + d / 2 normals, at
+    rest."""
 
     name: str
     points: np.ndarray
@@ -491,19 +748,21 @@ class NucleationSites:
     diameter: float
 
 
-def wall_sites(name, wall, spacing, dim, rate_per_area, diameter) -> NucleationSites:
+def wall_sites(name, wall, spacing, row_spacing, rate_per_area, diameter) -> NucleationSites:
     """The nucleation sites of a wall body: its outer layer of particles (depth d_k
     behind the surface below one spacing), moved along their normals onto the surface,
-    x_k + d_k n_k, each standing for spacing^(dim - 1) of it [m^2] (2D: per metre of
-    depth). ``wall`` = (x (m, dim), normal (m, dim), depth (m,)) of the body's
-    particles."""
-    x, normal, depth = wall
-    outer = np.flatnonzero(depth < spacing)
+    x_k + d_k n_k, each standing for spacing^2 of it [m^2] in 3D (``row_spacing`` None)
+    and in 2D for spacing x ``row_spacing`` [m^2] (module docstring, "2D"): a site bears
+    rows of spheres. ``wall`` = (x (m, dim), normal (m, dim),
+    depth (m,)) of the body's particles."""
+    x, normal, behind = wall
+    dim = x.shape[1]
+    outer = np.flatnonzero(behind < spacing)
     points = np.zeros((len(outer), 3))
     normals = np.zeros((len(outer), 3))
     normals[:, :dim] = normal[outer]
-    points[:, :dim] = x[outer] + depth[outer, None] * normal[outer]
-    areas = np.full(len(outer), spacing ** (dim - 1))
+    points[:, :dim] = x[outer] + behind[outer, None] * normal[outer]
+    areas = np.full(len(outer), spacing * (spacing if dim == 3 else row_spacing))
     return NucleationSites(name, points, normals, areas, rate_per_area, diameter)
 
 
@@ -513,8 +772,11 @@ class BubbleParameters:
 
     ``closure`` is a name of ``DRAG_CLOSURES``; ``coalescence_velocity`` the critical
     approach velocity below which touching bubbles merge [m/s] (inf: always);
-    ``breakup_weber`` inf for no breakup; ``gravity`` has 3 components [m/s^2]; the
-    emitters' phases and words come first in the state, then the sites'."""
+    ``restitution`` that of bounces off bubbles, walls and grains [-]; ``breakup_weber``
+    inf for no breakup; ``gravity`` has 3 components [m/s^2]; ``row_spacing`` [m] the
+    spacing along z of the row of spheres a 2D bubble stands for (module docstring,
+    "2D"), needed in 2D and None in 3D; the emitters' phases and words come first in
+    the state, then the sites'."""
 
     liquid_density: float
     liquid_viscosity: float
@@ -528,6 +790,7 @@ class BubbleParameters:
     coalescence_velocity: float = math.inf
     restitution: float = 0.5
     breakup_weber: float = math.inf
+    row_spacing: float | None = None
     emitters: tuple[Emitter, ...] = ()
     sites: tuple[NucleationSites, ...] = ()
 
@@ -562,12 +825,21 @@ class BubbleSystem:
     ``step`` is one fluid step: ``emit`` the bubbles born in [t, t + dt), sample the
     liquid at every bubble, ``advance`` (drag-implicit), ``breakup``, ``collide``, then
     ``escape`` the ones out of the liquid. A coupled run calls the same pieces with the
-    fluid-coupling module's samples and scatters the returned reactions."""
+    fluid-coupling module's samples and scatters the returned reactions, and then
+    ``walls`` and ``grains`` with the simulation's wall particles and grains."""
 
     def __init__(self, params: BubbleParameters):
         self.params = params
         self.closure = DRAG_CLOSURES[params.closure]
         p = params
+        if (p.dim == 2) != (p.row_spacing is not None) or (p.row_spacing or 1.0) <= 0.0:
+            raise ValueError(
+                f"row_spacing ({p.row_spacing}) must be a positive spacing in 2D and None"
+                f" in 3D (dim = {p.dim})"
+            )
+        #: spheres per metre of depth a bubble stands for [1/m] (2D: 1 / row_spacing);
+        #: 1 in 3D, where a bubble is one sphere
+        self.per_depth = 1.0 / p.row_spacing if p.dim == 2 else 1.0
         self.consts = (
             np.asarray(p.gravity, dtype=np.float64),
             p.liquid_density,
@@ -667,6 +939,59 @@ class BubbleSystem:
         if not alive.all():
             state.keep(alive)
 
+    def walls(self, state: BubbleState, walls, cells, grid, spacing, cap, dt, which=None) -> int:
+        """Bubbles that reached a wall over the step bounce off or slide along it
+        (``bubble_walls``; ``walls`` = (x, v, normal, depth, back) of the wall particles,
+        ``cells`` = (each bubble's cell on the fluid ``grid``, the walls' cell_start and
+        cell_order), ``spacing`` theirs [m], ``cap`` the grid's cell [m]; ``which`` the
+        bubbles that may touch a wall, default all); returns the impacts, counted with
+        the bounces."""
+        hits = np.zeros(len(state), dtype=np.int64)
+        p = self.params
+        consts = (spacing, cap, WALL_PLANES, ALIGNED, SAME_PLANE, p.restitution, TOUCHING, dt)
+        if which is None:
+            which = np.arange(len(state))
+        radius = 0.5 * state.diameter
+        bubble_walls(state.x, state.v, radius, which, walls, cells, grid, consts, hits)
+        count = int(hits.sum())
+        state.counts[BOUNCED] += count
+        return count
+
+    def grains(self, state: BubbleState, extra: dict, dt: float) -> int:
+        """Bubbles that met a grain's sphere over the step bounce off it, and the grain
+        takes the opposite impulse (``bubble_grains``; ``extra`` holds the grains as
+        physics/grains.GRAIN_KEYS, updated in place); returns the impacts, counted with
+        the bounces."""
+        hits = np.zeros(len(state), dtype=np.int64)
+        p = self.params
+        bubble_grains(
+            state.x,
+            state.v,
+            0.5 * state.diameter,
+            (p.gas_density + p.added_mass * p.liquid_density) * state.volume,
+            (
+                extra["sphere_x"],
+                extra["sphere_v"],
+                0.5 * extra["sphere_diameter"],
+                extra["sphere_owner"],
+                extra["sphere_offset"],
+            ),
+            (
+                extra["sphere_start"],
+                extra["grain_v"],
+                extra["grain_momentum"],
+                extra["grain_w"],
+                extra["grain_q"],
+                extra["grain_mass"],
+                extra["grain_inertia"],
+            ),
+            (p.restitution, TOUCHING, dt),
+            hits,
+        )
+        count = int(hits.sum())
+        state.counts[BOUNCED] += count
+        return count
+
     def escape(self, state: BubbleState, in_liquid: np.ndarray) -> int:
         """Remove (and count, with their gas volume) the bubbles not ``in_liquid``."""
         out = ~np.asarray(in_liquid, dtype=np.bool_)
@@ -715,21 +1040,25 @@ class BubbleModule(PhysicsModule):
     a_p = -grad p / rho_f and, for want of the fluid's acceleration at the bubble, the
     inviscid Du/Dt = a_p + g (zero at rest); the drag-implicit update of the bubbles'
     velocities over the step (kept until ``correct``) and its reaction, scattered onto
-    the fluid particles around each bubble (``scatter_reaction``: their mass-weighted
+    the fluid particles around each bubble (``scatter_shared``, with the sample's
+    kernel sums: their mass-weighted
     accelerations sum to the reaction to round-off). ``correct`` commits the update,
     removes (counting them) the bubbles whose sample found the fluid's kernel less than
     ``fill`` covered (sum_j W_ij dx^dim below it: the free surface) or that left the
-    domain, then breakup, collisions and coalescence, and the emissions of the step. It
-    must come after the fluid module, which overwrites the fluid's accelerations, in
-    the loop's list. The state is a
+    domain, then breakup, collisions and coalescence, the contacts with the walls (the
+    simulation's wall particles and their cell list) and with the grains
+    (``state.extra``, after the grain module's own sub-steps of the step), and the
+    emissions of the step. It must come after the fluid module, which overwrites the fluid's
+    accelerations, and after the grain module in the loop's list. The state is a
     ``BubbleState`` in ``state.extra`` (``store``), so a checkpoint restarts it bit
     for bit.
 
     The fluid takes each reaction over the time the integrator gives that rate
     evaluation's accelerations; the bubble over the step: the two agree at a constant
-    step. 2D cases: the bubbles are spheres in the plane and their reaction [N] is
-    taken by fluid whose masses are per metre of depth (a bubble stands for a row of
-    bubbles 1 m apart along z).
+    step. 2D cases: a bubble stands for a row of spheres ``row_spacing`` apart along z
+    (module docstring, "2D"), so the fluid, whose masses are per metre of depth, takes
+    its reaction times ``per_depth`` = 1 / row_spacing [N/m], and the ``gas_volume``
+    counter is per metre of depth [m^3/m].
 
     After every step (and when made) the bubbles are also in ``state.extra`` and their
     totals in the state's counters (``BUBBLE_COUNTERS``), where frames (their own point
@@ -792,10 +1121,11 @@ class BubbleModule(PhysicsModule):
         liquid.material_acc[:] = liquid.pressure_acc + self.system.consts[0]
         moved = BubbleState(b.x.copy(), b.v.copy(), b.volume, b.id, b.phase, b.rng)
         reaction = self.system.advance(moved, liquid, st.dt)
-        scatter_reaction(
+        scatter_shared(
             sim.axes,
             (points, self._bins.cell_of),
-            np.ascontiguousarray(-reaction[:, :dim]),
+            np.ascontiguousarray(-self.system.per_depth * reaction[:, :dim]),
+            np.ascontiguousarray(sample[:, -1]),
             (fluid["x"], fluid["mass"]),
             fcells,
             sim.grid_tuple,
@@ -819,6 +1149,8 @@ class BubbleModule(PhysicsModule):
                 system.escape(b, inside)
                 system.breakup(b, u)
                 system.collide(b)
+                if len(b):
+                    self._contacts(sim, dt)
         self._pending = None
         # the step is [time, time + dt): the symplectic loop has advanced time already
         start = sim.state.time
@@ -827,13 +1159,37 @@ class BubbleModule(PhysicsModule):
         system.emit(b, start, dt)
         self._publish(sim.state)
 
+    def _contacts(self, sim, dt) -> None:
+        """The bubbles' contacts with the walls and the grains after their move."""
+        b = self.bubbles
+        st = sim.state
+        wall = st.wall
+        if len(wall):
+            dim = self.dim
+            self._bins.update(np.ascontiguousarray(b.x[:, :dim]))
+            # only bubbles in a cell with a wall particle within one cell can touch one
+            near = np.flatnonzero(sim.wall_near[self._bins.cell_of])
+            if len(near):
+                self.system.walls(
+                    b,
+                    (wall["x"], wall["v"], wall["normal"], wall["depth"], wall["back"]),
+                    (self._bins.cell_of, sim.wall_cells.cell_start, sim.wall_cells.cell_order),
+                    sim.grid_tuple,
+                    sim.config.spacing,
+                    float(sim.grid.cell_size[:dim].min()),
+                    dt,
+                    near,
+                )
+        if len(st.extra.get("sphere_x", ())):
+            self.system.grains(b, st.extra, dt)
+
     def _publish(self, state) -> None:
         """The bubbles into ``state.extra`` (copies) and their totals into its counters
         (``BUBBLE_COUNTERS``)."""
         b = self.bubbles
         b.save(state.extra)
         state.counters["bubbles"] = len(b)
-        state.counters["gas_volume"] = b.gas_volume()
+        state.counters["gas_volume"] = self.system.per_depth * b.gas_volume()
         state.counters["escaped_bubbles"] = int(b.counts[ESCAPED])
 
     def store(self, sim):

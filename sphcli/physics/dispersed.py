@@ -225,7 +225,26 @@ def scatter_reaction(axes, points, force, fluid, cells, grid, kern, acc):
     normalised weights of the module docstring: adds into the fluid's ``acc``.
 
     ``points`` = (x, cell on the fluid grid); ``fluid`` = (x, mass); ``cells`` =
-    (cell_start, cell_order) of the fluid. Serial: points share fluid particles."""
+    (cell_start, cell_order) of the fluid. Serial: points share fluid particles. The
+    kernel sums sum_k W_ik are those of ``sample_fluid``'s last column, bit for bit;
+    ``scatter_shared`` takes them from there."""
+    n = points[0].shape[0]
+    wsum = np.zeros(n)
+    _sweep(axes, points, force, wsum, fluid, cells, grid, kern, acc, True)
+    _sweep(axes, points, force, wsum, fluid, cells, grid, kern, acc, False)
+
+
+@njit(cache=True)
+def scatter_shared(axes, points, force, wsum, fluid, cells, grid, kern, acc):
+    """``scatter_reaction`` with the kernel sums ``wsum`` (n,) sum_k W_ik of the points
+    given (``sample_fluid``'s last column): one neighbour sweep instead of two."""
+    _sweep(axes, points, force, wsum, fluid, cells, grid, kern, acc, False)
+
+
+@njit(cache=True)
+def _sweep(axes, points, force, wsum, fluid, cells, grid, kern, acc, sums):
+    """One sweep of ``scatter_reaction``: the kernel sums into ``wsum`` (``sums``), or
+    the shares -F_i W_ij / (m_j wsum_i) into ``acc``."""
     px, pcell = points
     fx, fmass = fluid
     cell_start, cell_order = cells
@@ -236,31 +255,29 @@ def scatter_reaction(axes, points, force, fluid, cells, grid, kern, acc):
     support2 = support * support
     inv_h = 1.0 / h
     for i in range(px.shape[0]):
+        if not sums and wsum[i] <= 0.0:
+            continue
         cx, cy, cz = cell_coords(pcell[i], ncell)
-        wsum = 0.0
-        for sweep in range(2):
-            if sweep == 1 and wsum <= 0.0:
-                break
-            for row in range(offsets.shape[0]):
-                ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(
-                    row, cx, cy, cz, grid, cell_start
-                )
-                if not ok:
-                    continue
-                for part in range(2):
-                    lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
-                    for slot in range(lo, hi):
-                        j = cell_order[slot]
-                        dx = px[i, 0] - fx[j, 0] + sx
-                        dy = px[i, 1] - fx[j, 1] + sy
-                        dz = (px[i, 2] - fx[j, 2] + sz) if three else 0.0
-                        r2 = dx * dx + dy * dy + dz * dz
-                        if r2 >= support2:
-                            continue
-                        w, _ = kernel_wf(kernel, math.sqrt(r2) * inv_h, norm, h)
-                        if sweep == 0:
-                            wsum += w
-                            continue
-                        share = w / (wsum * fmass[j])
-                        for d in range(dim):
-                            acc[j, d] -= force[i, d] * share
+        for row in range(offsets.shape[0]):
+            ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(
+                row, cx, cy, cz, grid, cell_start
+            )
+            if not ok:
+                continue
+            for part in range(2):
+                lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
+                for slot in range(lo, hi):
+                    j = cell_order[slot]
+                    dx = px[i, 0] - fx[j, 0] + sx
+                    dy = px[i, 1] - fx[j, 1] + sy
+                    dz = (px[i, 2] - fx[j, 2] + sz) if three else 0.0
+                    r2 = dx * dx + dy * dy + dz * dz
+                    if r2 >= support2:
+                        continue
+                    w, _ = kernel_wf(kernel, math.sqrt(r2) * inv_h, norm, h)
+                    if sums:
+                        wsum[i] += w
+                        continue
+                    share = w / (wsum[i] * fmass[j])
+                    for d in range(dim):
+                        acc[j, d] -= force[i, d] * share

@@ -41,11 +41,29 @@ xi <- xi - (xi . n) n, then xi <- xi + v_t dt), capped by Coulomb friction:
 
 The force on i is F_n n + F_t at its contact point -R_i n (torque -R_i n x F_t); j
 takes the opposite force (torque -R_j n x F_t), so contacts conserve momentum to
-round-off. Rolling resistance (``rolling_friction`` mu_r; the constant directional
-torque, model A of Ai, Chen, Rotter & Ooi, Powder Technol. 206 (2011) 269) resists the
-relative rotation w_r = w_i - w_j: M_i = -min(mu_r R* F_n, I* |w_r| / dt) w_r / |w_r|,
-M_j = -M_i (I* = I_i I_j / (I_i + I_j) of the spheres, 2 m R^2 / 5 each), so a sphere
-rolling on a floor stops instead of rolling for ever, as ideal spheres do.
+round-off. Rolling resistance (``rolling_friction`` mu_r; the elastic-plastic
+spring-dashpot, model C of Ai, Chen, Rotter & Ooi, Powder Technol. 206 (2011) 269)
+resists the relative rotation w_r = w_i - w_j (its twist about n included) with a
+spring torque M^k kept for the life of the contact (world axes) and capped at full
+mobilisation, and a dashpot below the cap:
+
+    M^k <- M^k - k_r w_r dt,   k_r = 2.25 k_n mu_r^2 R*^2;
+    if |M^k| >= mu_r R* F_n:  M^k <- mu_r R* F_n M^k / |M^k|,  M = M^k
+    else:                     M = M^k - C_r w_r,  C_r = eta_r 2 sqrt(I_r k_r),
+                              |M| capped at mu_r R* F_n
+
+on i, -M on j; k_n = dF_n / d delta of the normal spring (2 E* sqrt(R* delta), or k),
+I_r = ((I_i + m_i R_i^2)^-1 + (I_j + m_j R_j^2)^-1)^-1 with I = 2 m R^2 / 5 of a
+sphere, eta_r = 0.3 (``ROLL_DAMPING``, Ai et al.). The last cap is not Ai's: while the
+spring loads, their dashpot alone can exceed the limit torque (a 1 mm sphere set
+rolling at 10 mm/s then rolled 7 % short of v^2 / 2a at the limit torque,
+tests/unit/test_grains.py). A sphere rolling on a floor stops instead of rolling for
+ever, as ideal spheres do, and one at rest holds a torque up to mu_r R* F_n without
+turning. (The constant torque of their model A, -min(mu_r R* F_n, I* |w_r| / dt)
+w_r / |w_r|, stops each contact's relative rotation within a step, but a grain's
+contacts add up: in a packed bed grains of several contacts reversed their spin by
+0.1-0.2 rad/s every step, for ever, and the bed crept at 3.5e-3 d/s;
+tests/validation/grains/bed.yaml.)
 
 Damping from the restitution coefficient e: with F_n = k delta^p + c delta^q delta',
 the scaling delta = L s, t = T tau turns the contact into s'' = -s^p - alpha s^q s'
@@ -77,12 +95,42 @@ planes of a convex wall's farther groups (the sides of an impeller's shaft) come
 closer to the centre than the wall itself, and would push a sphere that does not
 touch it.
 The contact is that of a sphere with a half-space of infinite mass and of the grain's
-own material: R* = R, m* = m, E* and G* of two bodies of that material; the tangential
-spring of each plane is kept with its normal and found again by it.
+own material: R* = R, m* = m, E* and G* of two bodies of that material, I_r = I + m R^2;
+the tangential and rolling springs of each plane are kept with its normal and found
+again by it.
+
+Reaction on free rigid bodies (physics/rigid.py): a plane's group of wall particles
+may hold particles of a free rigid body (``owned_wall_planes``). For the force F on the
+sphere (F_n n + F_t) and its rolling torque M, the body takes the share
+s = sum_{k of the body} w_k / sum_k w_k of the opposite force and torque about its
+centre of mass c, at the sphere's contact point x - R n:
+
+    F_body = -s F,   T_body = -s ((x - R n - c) x F + M)
+
+(the rest, the share of fixed or moving walls, is taken by walls of infinite mass; a
+group that holds two bodies' particles is an error). The grain takes F at x - R n and M
+about its centre, so grain and body exchange linear and angular momentum exactly. The
+grains sub-step inside a fluid step dt while the body moves once per step: the body
+takes the mean of the sub-steps' reactions, held over dt, as one kick at the end of
+the grains' sub-steps, u += F_mean dt / M, L += T_mean dt (``RigidModule.take_loads``),
+which is their summed impulse; during the sub-steps the body's particles stay where
+the step put them, moving with its velocity then. The kick is applied after the body's
+own step (impulse-conserving, first order in dt in the body's trajectory, like
+symplectic Euler); c is the same for the torque and the kick, so angular momentum about
+any fixed point is kept too. The contact's damping still takes the grain's mass alone
+(m* = m, a wall of infinite mass), so against a light body the rebound is damped a
+little more than e gives. In 2D the body's mass is per metre of depth, and a grain's
+reaction counts as that of one grain per metre, as its reaction on the fluid does
+(physics/dispersed.py).
 
 The time step (``grain_time_step``): Hertz, a fraction of the Rayleigh time
 T_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766) of the smallest grain (EDEM advises
-20-40 %); linear, a fraction of the contact time pi sqrt(m* / k).
+20-40 %); linear, a fraction of the contact time pi sqrt(m* / k). A fluid step in which
+no sphere can come within reach of another grain or a wall (``GrainModule.sub_steps``,
+``contact_possible``: from a bound on each sphere's displacement under its weight and
+the fluid's force, held over the step) is one grain step: only contacts need the short
+step, and a grain in free flight moves as it would in sub-steps, its velocity exactly
+(the force is constant), its position within a dt^2 term of the fluid step's order.
 
 Kernels are serial where they scatter (the pair loop writes into both grains; the
 sums are then fixed in order and exact in momentum), which is cheap next to the
@@ -106,8 +154,9 @@ from sphcli.physics.dispersed import (
     sample_fluid,
     scatter_reaction,
 )
-from sphcli.physics.module import PhysicsModule
+from sphcli.physics.module import PhysicsError, PhysicsModule
 from sphcli.physics.pairs import cell_coords, neighbour_row
+from sphcli.physics.rigid import POSITION as RIGID_POSITION
 from sphcli.solver.neighbours import CellGrid, CellList, wrap_periodic
 
 HERTZ_MINDLIN = 0
@@ -118,6 +167,11 @@ CONTACT_LAWS = {"hertz_mindlin": HERTZ_MINDLIN, "linear": LINEAR}
 CONTACT_SLOTS = 16
 #: wall planes per sphere (three: a box's corner)
 WALL_SLOTS = 3
+#: the rolling damping as a fraction eta_r of its critical value (Ai et al. 2011)
+ROLL_DAMPING = 0.3
+#: a fluid step is one grain step where no sphere comes within this many times the
+#: farthest it can move in the step of another grain or a wall (``GrainModule.sub_steps``)
+CLEARANCE = 2.0
 #: wall particles whose normals are within this cosine (10 degrees) of a group's
 #: first normal join the group ...
 ALIGNED = math.cos(math.radians(10.0))
@@ -208,17 +262,20 @@ def grain_time_step(law, density, youngs, poisson, radius_min, mass_min, stiffne
 
 @njit(cache=True, inline="always")
 def _pair_force(law, delta, rstar, mstar, estar, gstar, alpha, mu, vn, vt, xi, dt):
-    """(F_n, F_t (3), new spring xi (3)) of one contact (module docstring): ``vn`` the
-    normal relative velocity, ``vt`` (3) the tangential one, ``xi`` the turned spring."""
+    """(F_n, k_n, F_t (3), new spring xi (3)) of one contact (module docstring):
+    ``vn`` the normal relative velocity, ``vt`` (3) the tangential one, ``xi`` the
+    turned spring; k_n = dF_n / d delta of the spring (2 E* sqrt(R* delta) for Hertz)."""
     if law == HERTZ_MINDLIN:
         k = 4.0 / 3.0 * estar * math.sqrt(rstar)
         root = math.sqrt(delta)
         fn = k * delta * root - alpha * math.sqrt(mstar * k) * math.sqrt(root) * vn
+        kn = 1.5 * k * root
         kt = 8.0 * gstar * math.sqrt(rstar * delta)
         ct = alpha * math.sqrt(mstar * kt / 1.5)
     else:
         k = 2.0 * estar * rstar
         fn = k * delta - alpha * math.sqrt(mstar * k) * vn
+        kn = k
         kt = 2.0 * k / 7.0
         ct = alpha * math.sqrt(mstar * kt)
     if fn < 0.0:
@@ -240,19 +297,41 @@ def _pair_force(law, delta, rstar, mstar, estar, gstar, alpha, mu, vn, vt, xi, d
             sx = -tx / kt
             sy = -ty / kt
             sz = -tz / kt
-    return fn, tx, ty, tz, sx, sy, sz
+    return fn, kn, tx, ty, tz, sx, sy, sz
 
 
 @njit(cache=True, inline="always")
-def _rolling(mu_r, rstar, fn, wx, wy, wz, inertia, dt):
-    """The rolling-resistance torque (module docstring) against the relative angular
-    velocity w_r: -min(mu_r R* F_n, I |w_r| / dt) w_r / |w_r| (the cap stops the
-    rolling within a step and never reverses it)."""
-    speed = math.sqrt(wx * wx + wy * wy + wz * wz)
-    if speed == 0.0 or mu_r == 0.0:
-        return 0.0, 0.0, 0.0
-    size = min(mu_r * rstar * fn, inertia * speed / dt) / speed
-    return -size * wx, -size * wy, -size * wz
+def _rolling(mu_r, eta_r, rstar, fn, kn, inertia, wr, spring, dt):
+    """(M (3), new spring torque M^k (3)) of the rolling resistance (module docstring,
+    model C of Ai et al. 2011) against the relative angular velocity ``wr`` (3), from
+    the contact's spring torque ``spring`` (3) of the last step; ``kn`` the normal
+    stiffness, ``inertia`` I_r."""
+    if mu_r == 0.0:
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    kr = 2.25 * kn * mu_r * mu_r * rstar * rstar
+    kx = spring[0] - kr * wr[0] * dt
+    ky = spring[1] - kr * wr[1] * dt
+    kz = spring[2] - kr * wr[2] * dt
+    size = math.sqrt(kx * kx + ky * ky + kz * kz)
+    cap = mu_r * rstar * fn
+    if size >= cap:
+        # fully mobilised: the limit torque, undamped
+        scale = cap / size if size > 0.0 else 0.0
+        kx *= scale
+        ky *= scale
+        kz *= scale
+        return kx, ky, kz, kx, ky, kz
+    cr = eta_r * 2.0 * math.sqrt(inertia * kr)
+    mx = kx - cr * wr[0]
+    my = ky - cr * wr[1]
+    mz = kz - cr * wr[2]
+    total = math.sqrt(mx * mx + my * my + mz * mz)
+    if total > cap:
+        scale = cap / total
+        mx *= scale
+        my *= scale
+        mz *= scale
+    return mx, my, mz, kx, ky, kz
 
 
 @njit(cache=True, inline="always")
@@ -279,23 +358,27 @@ def grain_contacts(axes, grains, history, cells, grid, tables, dt, out):
 
     ``grains`` = (x (n, dim), v (n, dim), w (n, 3), radius, mass, material, owner)
     of the spheres (the spheres of one grain, of one ``owner``, do not touch);
-    ``history`` = (partner (n, SLOTS) int64, -1 for none, spring (n, SLOTS, 3)), the
-    contacts of the last evaluation, replaced in place by this one's; ``cells`` =
-    (cell_of, cell_start, cell_order) of the grains on the grain ``grid``;
-    ``tables`` = (law, E*, G*, alpha, mu, mu_r per material pair); ``out`` = (force (n, 3),
-    torque (n, 3)), added into. Returns -1, or a grain whose contacts overflowed."""
+    ``history`` = (partner (n, SLOTS) int64, -1 for none, tangential spring
+    (n, SLOTS, 3), rolling spring torque (n, SLOTS, 3)), the contacts of the last
+    evaluation, replaced in place by this one's; ``cells`` = (cell_of, cell_start,
+    cell_order) of the grains on the grain ``grid``; ``tables`` = (law, E*, G*, alpha,
+    mu, mu_r per material pair, eta_r); ``out`` = (force (n, 3), torque (n, 3)), added
+    into. Returns -1, or a grain whose contacts overflowed."""
     x, v, w, radius, mass, material, owner = grains
-    partner, spring = history
+    partner, spring, roll_spring = history
     cell_of, cell_start, cell_order = cells
-    law, estar, gstar, alpha, mu, roll = tables
+    law, estar, gstar, alpha, mu, roll, eta_r = tables
     force, torque = out
     ncell, period, offsets = grid
     three = len(axes) == 3
     slots = partner.shape[1]
     new_partner = np.full(slots, -1, dtype=np.int64)
     new_spring = np.zeros((slots, 3))
+    new_roll = np.zeros((slots, 3))
     xi = np.zeros(3)
     vt = np.zeros(3)
+    mk = np.zeros(3)
+    wr = np.zeros(3)
     overflow = -1
     for i in range(x.shape[0]):
         cx, cy, cz = cell_coords(cell_of[i], ncell)
@@ -342,15 +425,17 @@ def grain_contacts(axes, grains, history, cells, grid, tables, dt, out):
                     vt[1] = uy - vn * ny
                     vt[2] = uz - vn * nz
                     xi[:] = 0.0
+                    mk[:] = 0.0
                     for s in range(slots):
                         if partner[i, s] == j:
                             xi[0], xi[1], xi[2] = _turned(spring[i, s], nx, ny, nz)
+                            mk[:] = roll_spring[i, s]
                             break
                     mi = material[i]
                     mj = material[j]
                     mstar = mass[i] * mass[j] / (mass[i] + mass[j])
                     rstar = ri * rj / (ri + rj)
-                    fn, tx, ty, tz, kx, ky, kz = _pair_force(
+                    fn, kn, tx, ty, tz, kx, ky, kz = _pair_force(
                         law,
                         delta,
                         rstar,
@@ -364,11 +449,24 @@ def grain_contacts(axes, grains, history, cells, grid, tables, dt, out):
                         xi,
                         dt,
                     )
+                    # rolling resistance: +M on i, -M on j (I_r of two spheres turning
+                    # about their contact points, I + m R^2 = 1.4 m R^2 each)
+                    ii = 1.4 * mass[i] * ri * ri
+                    ij = 1.4 * mass[j] * rj * rj
+                    wr[0] = w[i, 0] - w[j, 0]
+                    wr[1] = w[i, 1] - w[j, 1]
+                    wr[2] = w[i, 2] - w[j, 2]
+                    mx, my, mz, qx, qy, qz = _rolling(
+                        roll[mi, mj], eta_r, rstar, fn, kn, ii * ij / (ii + ij), wr, mk, dt
+                    )
                     if used < slots:
                         new_partner[used] = j
                         new_spring[used, 0] = kx
                         new_spring[used, 1] = ky
                         new_spring[used, 2] = kz
+                        new_roll[used, 0] = qx
+                        new_roll[used, 1] = qy
+                        new_roll[used, 2] = qz
                         used += 1
                     else:
                         overflow = i
@@ -391,19 +489,6 @@ def grain_contacts(axes, grains, history, cells, grid, tables, dt, out):
                     torque[j, 0] -= rj * cxn
                     torque[j, 1] -= rj * cyn
                     torque[j, 2] -= rj * czn
-                    # rolling resistance: +M on i, -M on j
-                    ii = 0.4 * mass[i] * ri * ri
-                    ij = 0.4 * mass[j] * rj * rj
-                    mx, my, mz = _rolling(
-                        roll[mi, mj],
-                        rstar,
-                        fn,
-                        w[i, 0] - w[j, 0],
-                        w[i, 1] - w[j, 1],
-                        w[i, 2] - w[j, 2],
-                        ii * ij / (ii + ij),
-                        dt,
-                    )
                     torque[i, 0] += mx
                     torque[i, 1] += my
                     torque[i, 2] += mz
@@ -412,133 +497,270 @@ def grain_contacts(axes, grains, history, cells, grid, tables, dt, out):
                     torque[j, 2] -= mz
         partner[i, :] = new_partner
         spring[i, :, :] = new_spring
+        roll_spring[i, :, :] = new_roll
     return overflow
 
 
-@njit(parallel=True, cache=True)
-def wall_contacts(axes, grains, wall_spring, walls, cells, grid, tables, consts, out):
-    """Sphere-wall contact forces and torques against each sphere's wall planes
-    (module docstring); gathers only, so parallel over the spheres.
+@njit(cache=True, inline="always")
+def face_touch2(radius, extra, dim):
+    """The squared distance from a sphere's centre within which a face it touches has
+    a particle of its first layer (dx / 2 behind the face, dx = extra / 2 apart; module
+    docstring): (R + dx / 2)^2 + (dim - 1) (dx / 2)^2, to a relative 1e-9."""
+    return ((radius + 0.25 * extra) ** 2 + (dim - 1) * (0.25 * extra) ** 2) * (1.0 + 1e-9)
 
-    ``grains`` = (x, v, w, radius, mass, material) of the spheres as in
-    ``grain_contacts``; ``wall_spring`` (n, WALL_SLOTS, 6) the tangential spring and
-    the plane normal of each of a sphere's wall contacts (updated in place, zero for
-    none); ``walls`` = (x, v, normal, depth, back) of the wall particles; ``cells`` =
-    (cell of each sphere on the grain ``grid``, cell_start, cell_order of the walls);
-    ``tables`` = (law, E*, G*, alpha, mu, mu_r per material pair: a sphere's material
-    with itself);
-    ``consts`` = (reach beyond the radius [m], the cosines ``SAME_PLANE`` and
-    ``ALIGNED``, dt); ``out`` = (force, torque) (n, 3), added into."""
-    x, v, w, radius, mass, material = grains
-    wx_, wv, normal, depth, back = walls
-    grain_cell, cell_start, cell_order = cells
-    law, estar, gstar, alpha, mu, roll = tables
-    extra, same_plane, aligned, dt = consts
-    groups = 4 * wall_spring.shape[1]
-    force, torque = out
+
+@njit(cache=True)
+def contact_possible(axes, spheres, cells, walls, grid, consts):
+    """Whether any sphere may touch another grain's sphere or a wall within a step in
+    which each sphere moves at most ``bound``: a pair of spheres closer than
+    R_i + R_j + b_i + b_j, or a wall particle within sqrt(``face_touch2``) + b_i of a
+    centre (no wall plane counts without one, ``wall_contacts``). Serial, it stops at
+    the first such sphere.
+
+    ``spheres`` = (x (ns, dim), radius, owner, bound (ns,) [m]); ``cells`` = (cell_of,
+    cell_start, cell_order) of the spheres on the grain ``grid``; ``walls`` = (x,
+    cell_start, cell_order) of the wall particles on it; ``consts`` = (the wall reach
+    beyond the radius [m], the narrowest cell [m]): a reach wider than a cell is beyond
+    the neighbour stencil, and counts as a possible contact."""
+    x, radius, owner, bound = spheres
+    cell_of, cell_start, cell_order = cells
+    wall_x, wall_start, wall_order = walls
+    extra, size = consts
     ncell, period, offsets = grid
     three = len(axes) == 3
-    slots = wall_spring.shape[1]
-    for i in prange(x.shape[0]):
-        cx, cy, cz = cell_coords(grain_cell[i], ncell)
-        ri = radius[i]
-        reach = ri + extra
-        reach2 = reach * reach
-        # per group of particles within ``aligned`` of the group's first normal: that
-        # normal, the weight, sum w h, sum w n and sum w v
-        first = np.zeros((groups, 3))
-        wsum = np.zeros(groups)
-        hsum = np.zeros(groups)
-        nsum = np.zeros((groups, 3))
-        vsum = np.zeros((groups, 3))
-        nearest = np.full(groups, np.inf)
-        found = 0
+    dim = len(axes)
+    widest = radius.max() + bound.max()
+    if 2.0 * widest > size:
+        return True
+    walled = wall_x.shape[0] > 0
+    if walled and math.sqrt(face_touch2(radius.max(), extra, dim)) + bound.max() > size:
+        return True
+    for i in range(x.shape[0]):
+        cx, cy, cz = cell_coords(cell_of[i], ncell)
+        xi0 = x[i, 0]
+        xi1 = x[i, 1]
+        xi2 = x[i, 2] if three else 0.0
+        wall_reach = math.sqrt(face_touch2(radius[i], extra, dim)) + bound[i]
         for row in range(offsets.shape[0]):
             ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(
                 row, cx, cy, cz, grid, cell_start
+            )
+            if ok:
+                for part in range(2):
+                    lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
+                    for slot in range(lo, hi):
+                        j = cell_order[slot]
+                        if j <= i or owner[j] == owner[i]:
+                            continue
+                        rx = xi0 - x[j, 0] + sx
+                        ry = xi1 - x[j, 1] + sy
+                        rz = (xi2 - x[j, 2] + sz) if three else 0.0
+                        reach = radius[i] + radius[j] + bound[i] + bound[j]
+                        if rx * rx + ry * ry + rz * rz < reach * reach:
+                            return True
+            if not walled:
+                continue
+            ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(
+                row, cx, cy, cz, grid, wall_start
             )
             if not ok:
                 continue
             for part in range(2):
                 lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
                 for slot in range(lo, hi):
-                    k = cell_order[slot]
-                    rx = x[i, 0] - wx_[k, 0] + sx
-                    ry = x[i, 1] - wx_[k, 1] + sy
-                    rz = (x[i, 2] - wx_[k, 2] + sz) if three else 0.0
-                    r2 = rx * rx + ry * ry + rz * rz
-                    if r2 >= reach2:
+                    k = wall_order[slot]
+                    rx = xi0 - wall_x[k, 0] + sx
+                    ry = xi1 - wall_x[k, 1] + sy
+                    rz = (xi2 - wall_x[k, 2] + sz) if three else 0.0
+                    if rx * rx + ry * ry + rz * rz < wall_reach * wall_reach:
+                        return True
+    return False
+
+
+@njit(cache=True, inline="always")
+def wall_planes(i, x, cell, radius, reach, walls, cells, grid, consts):
+    """The wall planes of ``owned_wall_planes`` without their owners (the bubbles',
+    physics/bubbles.bubble_walls): its first seven results."""
+    chosen, planes, wsum, hsum, nsum, vsum, nearest, _, _ = owned_wall_planes(
+        i, x, cell, radius, reach, walls, np.zeros(0, dtype=np.int64), cells, grid, consts
+    )
+    return chosen, planes, wsum, hsum, nsum, vsum, nearest
+
+
+@njit(cache=True, inline="always")
+def owned_wall_planes(i, x, cell, radius, reach, walls, owner, cells, grid, consts):
+    """The wall planes a sphere of ``radius`` [m] at ``x[i]`` (on the grid's ``cell``)
+    sees among the wall particles within ``reach`` [m] of its centre (module docstring,
+    "Walls"), and which free rigid body owns each.
+
+    The particles in front of the sphere (not behind their face by more than the
+    radius) are grouped by normal (within ``aligned`` of the group's first one), with
+    the weight (1 - r^2 / reach^2)^2; the planes are the heaviest groups, each more than
+    the angle of ``same_plane`` from a heavier one (a box's faces; not the fanned normals
+    behind its edges, nor a second group of a curved wall), at most ``slots``.
+    ``walls`` = (x, v, normal, depth, back) of the wall particles; ``cells`` =
+    (cell_start, cell_order) of the walls on ``grid``; ``consts`` = (slots, aligned,
+    same_plane); ``owner`` = the rigid-state row of each wall particle's body, -1 off the
+    free rigid bodies (empty: none). Returns (the chosen groups (slots,), how many, and
+    per group the weight, sum w h (h the centre's distance from the face), sum w n,
+    sum w v, the nearest particle's squared distance, the weight of its rigid-body
+    particles and their row: -1 for none, -2 where two bodies' particles share it)."""
+    wx_, wv, normal, depth, back = walls
+    cell_start, cell_order = cells
+    slots, aligned, same_plane = consts
+    ncell, period, offsets = grid
+    three = wx_.shape[1] == 3
+    groups = 4 * slots
+    cx, cy, cz = cell_coords(cell, ncell)
+    reach2 = reach * reach
+    first = np.zeros((groups, 3))
+    wsum = np.zeros(groups)
+    hsum = np.zeros(groups)
+    nsum = np.zeros((groups, 3))
+    vsum = np.zeros((groups, 3))
+    nearest = np.full(groups, np.inf)
+    owned = np.zeros(groups)
+    owning = np.full(groups, -1, dtype=np.int64)
+    owners = owner.shape[0] > 0
+    found = 0
+    for row in range(offsets.shape[0]):
+        ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(row, cx, cy, cz, grid, cell_start)
+        if not ok:
+            continue
+        for part in range(2):
+            lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
+            for slot in range(lo, hi):
+                k = cell_order[slot]
+                rx = x[i, 0] - wx_[k, 0] + sx
+                ry = x[i, 1] - wx_[k, 1] + sy
+                rz = (x[i, 2] - wx_[k, 2] + sz) if three else 0.0
+                r2 = rx * rx + ry * ry + rz * rz
+                if r2 >= reach2:
+                    continue
+                nkz = normal[k, 2] if three else 0.0
+                proj = rx * normal[k, 0] + ry * normal[k, 1] + rz * nkz
+                side, depth_k = wall_side(proj, depth[k], back[k])
+                dist = side * proj - depth_k
+                if dist < -radius:
+                    # behind this face: the sphere faces another one
+                    continue
+                mx = side * normal[k, 0]
+                my = side * normal[k, 1]
+                mz = side * nkz
+                c = -1
+                for p in range(found):
+                    if mx * first[p, 0] + my * first[p, 1] + mz * first[p, 2] > aligned:
+                        c = p
+                        break
+                if c < 0:
+                    if found == groups:
                         continue
-                    nkz = normal[k, 2] if three else 0.0
-                    proj = rx * normal[k, 0] + ry * normal[k, 1] + rz * nkz
-                    side, depth_k = wall_side(proj, depth[k], back[k])
-                    dist = side * proj - depth_k
-                    if dist < -ri:
-                        # behind this face: the grain faces another one
-                        continue
-                    mx = side * normal[k, 0]
-                    my = side * normal[k, 1]
-                    mz = side * nkz
-                    c = -1
-                    for p in range(found):
-                        if mx * first[p, 0] + my * first[p, 1] + mz * first[p, 2] > aligned:
-                            c = p
-                            break
-                    if c < 0:
-                        if found == groups:
-                            continue
-                        c = found
-                        found += 1
-                        first[c, 0], first[c, 1], first[c, 2] = mx, my, mz
-                    q = 1.0 - r2 / reach2
-                    wk = q * q
-                    nearest[c] = min(nearest[c], r2)
-                    wsum[c] += wk
-                    hsum[c] += wk * dist
-                    nsum[c, 0] += wk * mx
-                    nsum[c, 1] += wk * my
-                    nsum[c, 2] += wk * mz
-                    vsum[c, 0] += wk * wv[k, 0]
-                    vsum[c, 1] += wk * wv[k, 1]
-                    vsum[c, 2] += wk * wv[k, 2] if three else 0.0
-        # the planes: the heaviest groups, each more than 45 degrees from a heavier one
-        # (a box's faces; not the fanned normals behind its edges, nor a second group
-        # of a curved wall)
-        chosen = np.full(slots, -1, dtype=np.int64)
-        planes = 0
-        taken = np.zeros(groups, dtype=np.bool_)
-        for _ in range(found):
-            best = -1
-            for c in range(found):
-                if not taken[c] and (best < 0 or wsum[c] > wsum[best]):
-                    best = c
-            taken[best] = True
-            near = False
-            for p in range(planes):
-                o = chosen[p]
-                if nsum[best, 0] * nsum[o, 0] + nsum[best, 1] * nsum[o, 1] + nsum[best, 2] * nsum[
-                    o, 2
-                ] > same_plane * math.sqrt(
-                    nsum[best, 0] ** 2 + nsum[best, 1] ** 2 + nsum[best, 2] ** 2
-                ) * math.sqrt(nsum[o, 0] ** 2 + nsum[o, 1] ** 2 + nsum[o, 2] ** 2):
-                    near = True
-                    break
-            if not near and planes < slots:
-                chosen[planes] = best
-                planes += 1
+                    c = found
+                    found += 1
+                    first[c, 0], first[c, 1], first[c, 2] = mx, my, mz
+                fall = 1.0 - r2 / reach2
+                wk = fall * fall
+                nearest[c] = min(nearest[c], r2)
+                wsum[c] += wk
+                hsum[c] += wk * dist
+                nsum[c, 0] += wk * mx
+                nsum[c, 1] += wk * my
+                nsum[c, 2] += wk * mz
+                vsum[c, 0] += wk * wv[k, 0]
+                vsum[c, 1] += wk * wv[k, 1]
+                vsum[c, 2] += wk * wv[k, 2] if three else 0.0
+                if owners and owner[k] >= 0:
+                    owned[c] += wk
+                    if owning[c] == -1:
+                        owning[c] = owner[k]
+                    elif owning[c] != owner[k]:
+                        owning[c] = -2
+    chosen = np.full(slots, -1, dtype=np.int64)
+    planes = 0
+    taken = np.zeros(groups, dtype=np.bool_)
+    for _ in range(found):
+        best = -1
+        for c in range(found):
+            if not taken[c] and (best < 0 or wsum[c] > wsum[best]):
+                best = c
+        taken[best] = True
+        near = False
+        for p in range(planes):
+            o = chosen[p]
+            dot = nsum[best, 0] * nsum[o, 0] + nsum[best, 1] * nsum[o, 1]
+            dot += nsum[best, 2] * nsum[o, 2]
+            lb = math.sqrt(nsum[best, 0] ** 2 + nsum[best, 1] ** 2 + nsum[best, 2] ** 2)
+            lo_ = math.sqrt(nsum[o, 0] ** 2 + nsum[o, 1] ** 2 + nsum[o, 2] ** 2)
+            if dot > same_plane * lb * lo_:
+                near = True
+                break
+        if not near and planes < slots:
+            chosen[planes] = best
+            planes += 1
+    return chosen, planes, wsum, hsum, nsum, vsum, nearest, owned, owning
+
+
+@njit(parallel=True, cache=True)
+def wall_contacts(axes, grains, wall_history, walls, rigid, cells, grid, tables, consts, out):
+    """Sphere-wall contact forces and torques against each sphere's wall planes
+    (module docstring, "Walls" and "Reaction on free rigid bodies"); gathers only, so
+    parallel over the spheres.
+
+    ``grains`` = (x, v, w, radius, mass, material) of the spheres as in
+    ``grain_contacts``; ``wall_history`` = (the tangential spring and the plane normal
+    (n, WALL_SLOTS, 6), the rolling spring torque (n, WALL_SLOTS, 3)) of each of a
+    sphere's wall contacts (updated in place, zero for none); ``walls`` = (x, v, normal,
+    depth, back) of the wall particles; ``rigid`` = (the rigid-state row of each wall
+    particle's body, -1 off the free rigid bodies (nw,) int64; each row's centre of mass
+    c (rows, 3)); ``cells`` = (cell of each sphere on the grain ``grid``, cell_start,
+    cell_order of the walls); ``tables`` = (law, E*, G*, alpha, mu, mu_r per material
+    pair: a sphere's material with itself, eta_r); ``consts`` = (reach beyond the radius
+    [m], the cosines ``SAME_PLANE`` and ``ALIGNED``, dt); ``out`` = (force, torque)
+    (n, 3), added into, and per wall slot the reaction on a free rigid body: its row
+    (n, WALL_SLOTS) int64 (-1 for none, -2 for a plane of two bodies' particles), force
+    (n, WALL_SLOTS, 3) [N] and torque about its c (n, WALL_SLOTS, 3) [N m], replaced."""
+    x, v, w, radius, mass, material = grains
+    grain_cell, cell_start, cell_order = cells
+    wall_spring, wall_roll = wall_history
+    owner, centre = rigid
+    law, estar, gstar, alpha, mu, roll, eta_r = tables
+    extra, same_plane, aligned, dt = consts
+    force, torque, body_row, body_force, body_torque = out
+    period = grid[1]
+    three = len(axes) == 3
+    slots = wall_spring.shape[1]
+    planes_consts = (slots, aligned, same_plane)
+    for i in prange(x.shape[0]):
+        ri = radius[i]
+        chosen, planes, wsum, hsum, nsum, vsum, nearest, owned, owning = owned_wall_planes(
+            i,
+            x,
+            grain_cell[i],
+            ri,
+            ri + extra,
+            walls,
+            owner,
+            (cell_start, cell_order),
+            grid,
+            planes_consts,
+        )
         new = np.zeros((slots, 6))
+        new_roll = np.zeros((slots, 3))
+        new_row = np.full(slots, -1, dtype=np.int64)
+        new_force = np.zeros((slots, 3))
+        new_torque = np.zeros((slots, 3))
         used = 0
         vt = np.empty(3)
         xi = np.empty(3)
+        mk = np.empty(3)
         m = material[i]
-        # a face the sphere touches has a particle of its first layer (dx / 2 behind
-        # it, dx = extra / 2 apart) within this distance of the centre; the tangent
-        # planes of a convex wall's farther groups (a shaft's sides) have none
-        touch2 = (ri + 0.25 * extra) ** 2 + (len(axes) - 1) * (0.25 * extra) ** 2
+        # the tangent planes of a convex wall's farther groups (a shaft's sides) have
+        # no particle within the touch distance
+        touch2 = face_touch2(ri, extra, len(axes))
         for p in range(planes):
             c = chosen[p]
             nlen = math.sqrt(nsum[c, 0] ** 2 + nsum[c, 1] ** 2 + nsum[c, 2] ** 2)
-            if wsum[c] <= 0.0 or nlen <= 0.0 or nearest[c] > touch2 * (1.0 + 1e-9):
+            if wsum[c] <= 0.0 or nlen <= 0.0 or nearest[c] > touch2:
                 continue
             delta = ri - hsum[c] / wsum[c]
             if delta <= 0.0:
@@ -557,12 +779,14 @@ def wall_contacts(axes, grains, wall_spring, walls, cells, grid, tables, consts,
             vt[1] = uy - vn * ny
             vt[2] = uz - vn * nz
             xi[:] = 0.0
+            mk[:] = 0.0
             for old in range(slots):
                 s = wall_spring[i, old]
                 if s[3] * nx + s[4] * ny + s[5] * nz > same_plane:
                     xi[0], xi[1], xi[2] = _turned(s[:3], nx, ny, nz)
+                    mk[:] = wall_roll[i, old]
                     break
-            fn, tx, ty, tz, kx, ky, kz = _pair_force(
+            fn, kn, tx, ty, tz, kx, ky, kz = _pair_force(
                 law,
                 delta,
                 ri,
@@ -576,26 +800,56 @@ def wall_contacts(axes, grains, wall_spring, walls, cells, grid, tables, consts,
                 xi,
                 dt,
             )
+            mx, my, mz, qx, qy, qz = _rolling(
+                roll[m, m], eta_r, ri, fn, kn, 1.4 * mass[i] * ri * ri, w[i], mk, dt
+            )
             new[used, 0], new[used, 1], new[used, 2] = kx, ky, kz
             new[used, 3], new[used, 4], new[used, 5] = nx, ny, nz
+            new_roll[used, 0], new_roll[used, 1], new_roll[used, 2] = qx, qy, qz
+            fx = fn * nx + tx
+            fy = fn * ny + ty
+            fz = fn * nz + tz
+            b = owning[c]
+            new_row[used] = b
+            if b >= 0:
+                # the body's share of the reaction, at the contact point x - R n
+                share = owned[c] / wsum[c]
+                ax = x[i, 0] - ri * nx - centre[b, 0]
+                ay = x[i, 1] - ri * ny - centre[b, 1]
+                az = (x[i, 2] - ri * nz - centre[b, 2]) if three else 0.0
+                if period[0] > 0.0:
+                    ax -= period[0] * np.round(ax / period[0])
+                if period[1] > 0.0:
+                    ay -= period[1] * np.round(ay / period[1])
+                if three and period[2] > 0.0:
+                    az -= period[2] * np.round(az / period[2])
+                new_force[used, 0] = -share * fx
+                new_force[used, 1] = -share * fy
+                new_force[used, 2] = -share * fz
+                new_torque[used, 0] = -share * (ay * fz - az * fy + mx)
+                new_torque[used, 1] = -share * (az * fx - ax * fz + my)
+                new_torque[used, 2] = -share * (ax * fy - ay * fx + mz)
             used += 1
-            force[i, 0] += fn * nx + tx
-            force[i, 1] += fn * ny + ty
-            force[i, 2] += fn * nz + tz
+            force[i, 0] += fx
+            force[i, 1] += fy
+            force[i, 2] += fz
             torque[i, 0] -= ri * (ny * tz - nz * ty)
             torque[i, 1] -= ri * (nz * tx - nx * tz)
             torque[i, 2] -= ri * (nx * ty - ny * tx)
-            mx, my, mz = _rolling(
-                roll[m, m], ri, fn, w[i, 0], w[i, 1], w[i, 2], 0.4 * mass[i] * ri * ri, dt
-            )
             torque[i, 0] += mx
             torque[i, 1] += my
             torque[i, 2] += mz
-        wall_spring[i] = new
+        # whole-slice stores: ``a[i] = new`` into an array unpacked from a tuple is lost
+        # inside prange (numba 0.68)
+        wall_spring[i, :, :] = new
+        wall_roll[i, :, :] = new_roll
+        body_row[i, :] = new_row
+        body_force[i, :, :] = new_force
+        body_torque[i, :, :] = new_torque
 
 
 @njit(cache=True, inline="always")
-def _rotation(q):
+def quaternion_rotation(q):
     """The rotation matrix of the unit quaternion q = (w, x, y, z)."""
     w, x, y, z = q[0], q[1], q[2], q[3]
     r = np.empty((3, 3))
@@ -614,7 +868,7 @@ def _rotation(q):
 @njit(cache=True, inline="always")
 def _angular_velocity(q, momentum, inertia):
     """w = R I^-1 R^T L (I the principal moments in the body frame) [rad/s]."""
-    r = _rotation(q)
+    r = quaternion_rotation(q)
     out = np.zeros(3)
     for a in range(3):
         lb = r[0, a] * momentum[0] + r[1, a] * momentum[1] + r[2, a] * momentum[2]
@@ -693,7 +947,7 @@ def place_spheres(grains, spheres):
     dim = x.shape[1]
     for s in prange(owner.shape[0]):
         c = owner[s]
-        r = _rotation(quat[c])
+        r = quaternion_rotation(quat[c])
         for d in range(3):
             arm[s, d] = r[d, 0] * offset[s, 0] + r[d, 1] * offset[s, 1] + r[d, 2] * offset[s, 2]
         cross = (
@@ -734,7 +988,9 @@ GRAIN_KEYS = (
     "sphere_v",
     "sphere_partner",  # contact partners j > i (ns, CONTACT_SLOTS) int64, -1 for none
     "sphere_spring",  # their tangential springs (ns, CONTACT_SLOTS, 3) [m]
+    "sphere_roll",  # their rolling spring torques (ns, CONTACT_SLOTS, 3) [N m]
     "sphere_wall_spring",  # spring [m] and normal of its wall contacts (ns, WALL_SLOTS, 6)
+    "sphere_wall_roll",  # their rolling spring torques (ns, WALL_SLOTS, 3) [N m]
     "sphere_coupling",  # the fluid's force of the last rate evaluation (ns, dim) [N]
     "sphere_coupling_prev",  # ... and of the one before (ns, dim) [N]
 )
@@ -744,7 +1000,7 @@ GRAIN_KEYS = (
 class GrainTables:
     """Contact constants per pair of grain materials (module docstring): the law,
     E* and G* [Pa], alpha(e), the friction coefficient mu and the rolling friction
-    coefficient mu_r, (n, n) each; the
+    coefficient mu_r, (n, n) each; the rolling damping ratio eta_r; the
     density [kg/m^3] per material; the grain step [s] and the wall reach beyond a
     grain's radius [m]; the drag closure (physics/dispersed.py)."""
 
@@ -754,6 +1010,7 @@ class GrainTables:
     alpha: np.ndarray
     mu: np.ndarray
     roll: np.ndarray
+    roll_damping: float
     density: np.ndarray
     dt: float
     wall_reach: float
@@ -761,7 +1018,15 @@ class GrainTables:
 
     @property
     def kernel_tuple(self) -> tuple:
-        return (self.law, self.estar, self.gstar, self.alpha, self.mu, self.roll)
+        return (
+            self.law,
+            self.estar,
+            self.gstar,
+            self.alpha,
+            self.mu,
+            self.roll,
+            self.roll_damping,
+        )
 
 
 def grain_tables(
@@ -797,7 +1062,9 @@ def grain_tables(
     dt = grain_time_step(
         law, density[stiff], youngs[stiff], poisson[stiff], radius, mass, k, fraction
     )
-    return GrainTables(law, estar, gstar, alpha, mu, roll, density, dt, wall_reach, closure)
+    return GrainTables(
+        law, estar, gstar, alpha, mu, roll, ROLL_DAMPING, density, dt, wall_reach, closure
+    )
 
 
 def rod_offsets(diameter: float, length: float | None) -> np.ndarray:
@@ -872,7 +1139,9 @@ def initial_grains(x, q, v, diameter, length, material, density, body=None) -> d
         "sphere_v": np.zeros((ns, dim)),
         "sphere_partner": np.full((ns, CONTACT_SLOTS), -1, dtype=np.int64),
         "sphere_spring": np.zeros((ns, CONTACT_SLOTS, 3)),
+        "sphere_roll": np.zeros((ns, CONTACT_SLOTS, 3)),
         "sphere_wall_spring": np.zeros((ns, WALL_SLOTS, 6)),
+        "sphere_wall_roll": np.zeros((ns, WALL_SLOTS, 3)),
         "sphere_coupling": np.zeros((ns, dim)),
         "sphere_coupling_prev": np.zeros((ns, dim)),
     }
@@ -896,7 +1165,9 @@ class GrainModule(PhysicsModule):
     it (``correct``) their own sub-steps over the fluid step, with the fluid's force
     held at what the fluid took over that step (the midpoint force of the predictor-
     corrector, the mean of the two end forces of the leapfrog), so that fluid and
-    grains exchange momentum exactly.
+    grains exchange momentum exactly; then the free rigid bodies take the sub-steps'
+    mean reaction of the grains' wall contacts over the step (module docstring,
+    "Reaction on free rigid bodies").
 
     ``gravity`` overrides the case's gravity on the grains (a test's, e.g. gravity on
     the grains alone)."""
@@ -1035,7 +1306,8 @@ class GrainModule(PhysicsModule):
         if len(wall) and (sim.walls_moving or not self._walls_binned):
             self.wall_cells.update(wall["x"])
             self._walls_binned = True
-        steps = max(1, math.ceil(dt / self.tables.dt - 1e-9))
+        self.cells.update(ex["sphere_x"])
+        steps = self.sub_steps(sim, coupling, weight, dt)
         sub = dt / steps
         force = np.empty((ns, 3))
         torque = np.empty((ns, 3))
@@ -1043,11 +1315,21 @@ class GrainModule(PhysicsModule):
         spheres += (ex["grain_material"][owner], owner)
         clumps = (ex["grain_x"], ex["grain_v"], ex["grain_w"], ex["grain_momentum"])
         clumps += (ex["grain_q"], mass, ex["grain_inertia"], weight)
-        history = (ex["sphere_partner"], ex["sphere_spring"])
+        history = (ex["sphere_partner"], ex["sphere_spring"], ex["sphere_roll"])
         tables = self.tables.kernel_tuple
         grid = self.grid.kernel_tuple
-        for _ in range(steps):
-            self.cells.update(ex["sphere_x"])
+        rigid = sim.module("rigid")
+        owner, centre = self.rigid_owners(sim, rigid)
+        reaction = (
+            np.full((ns, WALL_SLOTS), -1, dtype=np.int64),
+            np.zeros((ns, WALL_SLOTS, 3)),
+            np.zeros((ns, WALL_SLOTS, 3)),
+        )
+        loads = np.zeros((len(centre), 3))
+        moments = np.zeros((len(centre), 3))
+        for step in range(steps):
+            if step:
+                self.cells.update(ex["sphere_x"])
             force[:] = coupling
             torque[:] = 0.0
             cells = (self.cells.cell_of, self.cells.cell_start, self.cells.cell_order)
@@ -1055,7 +1337,7 @@ class GrainModule(PhysicsModule):
                 self.axes, spheres, history, cells, grid, tables, sub, (force, torque)
             )
             if over >= 0:
-                raise RuntimeError(
+                raise PhysicsError(
                     f"a sphere of grain {int(ex['grain_id'][owner[over]])} touches more than"
                     f" {CONTACT_SLOTS} others at once (overlapping placement?)"
                 )
@@ -1063,18 +1345,93 @@ class GrainModule(PhysicsModule):
                 wall_contacts(
                     self.axes,
                     spheres[:6],
-                    ex["sphere_wall_spring"],
+                    (ex["sphere_wall_spring"], ex["sphere_wall_roll"]),
                     (wall["x"], wall["v"], wall["normal"], wall["depth"], wall["back"]),
+                    (owner, centre),
                     (self.cells.cell_of, self.wall_cells.cell_start, self.wall_cells.cell_order),
                     grid,
                     tables,
                     (self.tables.wall_reach, SAME_PLANE, ALIGNED, sub),
-                    (force, torque),
+                    (force, torque, *reaction),
                 )
+                if rigid is not None:
+                    self.gather_reaction(ex, reaction, loads, moments)
             clump_step(clumps, (ex["sphere_start"], self.arm, force, torque), sub)
             wrap_periodic(ex["grain_x"], self.grid.lo, self.grid.period)
             self.place(st)
+        if rigid is not None and (loads.any() or moments.any()):
+            rigid.take_loads(st, loads / steps, moments / steps, dt)
         self.remove_exits(sim)
+
+    def rigid_owners(self, sim, rigid):
+        """(the rigid-state row of each wall particle's body, -1 off the free rigid
+        bodies; each row's centre of mass (rows, 3)) for ``wall_contacts``."""
+        wall = sim.state.wall
+        if rigid is None:
+            return np.full(len(wall), -1, dtype=np.int64), np.zeros((0, 3))
+        rows = rigid.table(sim.state)
+        return rigid.row_of[wall["body"]], np.ascontiguousarray(rows[:, RIGID_POSITION])
+
+    def gather_reaction(self, ex, reaction, loads, moments) -> None:
+        """Adds a sub-step's reaction of the spheres' wall contacts on each free rigid
+        body (``wall_contacts``) into ``loads`` and ``moments`` (rows, 3), in sphere
+        order (so a restart sums them alike)."""
+        row, force, torque = reaction
+        if (row == -2).any():
+            sphere = int(np.flatnonzero((row == -2).any(axis=1))[0])
+            grain = int(ex["grain_id"][ex["sphere_owner"][sphere]])
+            raise PhysicsError(
+                f"a sphere of grain {grain} meets a wall plane made of the particles of two"
+                " free rigid bodies at once (their faces flush side by side); its reaction"
+                " cannot be shared between them"
+            )
+        hit = row >= 0
+        if hit.any():
+            np.add.at(loads, row[hit], force[hit])
+            np.add.at(moments, row[hit], torque[hit])
+
+    def sub_steps(self, sim, coupling, weight, dt) -> int:
+        """The grain sub-steps of a fluid step ``dt``: ceil(dt / grain step), or one
+        where no sphere touched anything at the last evaluation and no contact is
+        possible within the step (``contact_possible``), from the bound on each
+        sphere's displacement over dt with no contact force, ``CLEARANCE`` times
+        dt (|v| + |F| dt / m + (|L| + T dt) |R r_s| / I_min): F the grain's weight and
+        fluid force (``weight`` (n, 3), ``coupling`` (ns, 3)), held over the step,
+        T = sum_s |R r_s| |F_s| the most their torque can be, I_min its least
+        principal moment; with moving walls, plus ``CLEARANCE`` dt times the fastest
+        wall particle's speed. Every input is in the checkpointed state, so a restart
+        takes the same sub-steps. The spheres' cells must be current."""
+        full = max(1, math.ceil(dt / self.tables.dt - 1e-9))
+        if full == 1:
+            return 1
+        ex = sim.state.extra
+        # a contact of the last evaluation (a partner, a wall plane's normal) may last
+        if (ex["sphere_partner"][:, 0] >= 0).any() or ex["sphere_wall_spring"][:, 0, 3:].any():
+            return full
+        start = ex["sphere_start"][:-1]
+        owner = ex["sphere_owner"]
+        arm = np.sqrt((self.arm * self.arm).sum(axis=1))
+        force = weight + np.add.reduceat(coupling, start, axis=0)
+        lever = np.add.reduceat(arm * np.sqrt((coupling * coupling).sum(axis=1)), start)
+        momentum = np.sqrt((ex["grain_momentum"] ** 2).sum(axis=1))
+        spin = (momentum + lever * dt) / ex["grain_inertia"].min(axis=1)
+        v = ex["grain_v"]
+        speed = np.sqrt((v * v).sum(axis=1))
+        speed += np.sqrt((force * force).sum(axis=1)) / ex["grain_mass"] * dt
+        bound = CLEARANCE * dt * (speed[owner] + spin[owner] * arm)
+        wall = sim.state.wall
+        if sim.walls_moving and len(wall):
+            # a moving wall (an impeller) closes the gap from its side too
+            bound += CLEARANCE * dt * float(np.sqrt((wall["v"] * wall["v"]).sum(axis=1)).max())
+        possible = contact_possible(
+            self.axes,
+            (ex["sphere_x"], 0.5 * ex["sphere_diameter"], owner, bound),
+            (self.cells.cell_of, self.cells.cell_start, self.cells.cell_order),
+            (wall["x"], self.wall_cells.cell_start, self.wall_cells.cell_order),
+            self.grid.kernel_tuple,
+            (self.tables.wall_reach, float(self.grid.cell_size[: self.dim].min())),
+        )
+        return full if possible else 1
 
     def remove_exits(self, sim) -> None:
         """Grains whose centre left the domain (on an axis that is not periodic) are

@@ -615,6 +615,17 @@ class RigidModule(PhysicsModule):
                 b.kick(row, force, torque, 0.5 * dt)
         self.place(sim.state)
 
+    def take_loads(self, state, force: np.ndarray, torque: np.ndarray, dt: float) -> None:
+        """A kick u += F dt / M, L += T dt of each body by a force and torque about c
+        (rows, 3) [N, N m] held over the step ``dt`` just taken (the grains' mean
+        reaction over their sub-steps, physics/grains.py), then its particles placed."""
+        if self.dim == 2:
+            force[:, 2] = 0.0
+            torque[:, :2] = 0.0
+        for b, row, f, t in zip(self.bodies, self.table(state), force, torque, strict=True):
+            b.kick(row, f, t, dt)
+        self.place(state)
+
     def store(self, sim):
         if self.moorings is not None:
             self.moorings.store(sim.state)

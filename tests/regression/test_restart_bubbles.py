@@ -49,11 +49,43 @@ def test_bubbles_restart_bit_for_bit(tmp_path, integrator):
     assert pvd_parts(split) == pvd_parts(straight)
 
 
+@pytest.mark.parametrize("integrator", ["predictor_corrector", "symplectic"])
+def test_bubbles_meeting_walls_and_grains_restart_bit_for_bit(tmp_path, integrator):
+    """Bubbles bouncing off and resting under a wall block and bouncing off grains,
+    which take the impulses (tests/data/bubbles_grains_restart_2d.yaml), restart bit
+    for bit: the bubbles and the grains (their velocities, angular momenta and spheres),
+    as ``straight_and_split`` compares every array of the state."""
+    straight, _, half = straight_and_split(
+        DATA / "bubbles_grains_restart_2d.yaml",
+        "bubbles_grains_restart",
+        0.2,
+        tmp_path,
+        "--set",
+        f"numerics.integrator={integrator}",
+    )
+    final, _ = read_checkpoint(newest_checkpoint(straight, "bubbles_grains_restart"))
+    ex = final.extra
+    assert half.extra["bubbles_counts"][BOUNCED] > 0
+    x, radius = ex["bubbles_x"], 0.5 * sphere_diameter(ex["bubbles_volume"])
+    # some rest under the lid (its underside y = 0.05 over 0.06 < x < 0.09), none in it
+    # but by the plane fit's error near its edges, where the wall normals fan out
+    # (measured: 4.8e-7 m, 3e-4 of the radius, 3.4 mm from the edge)
+    under = (x[:, 0] > 0.06) & (x[:, 0] < 0.09) & (x[:, 1] < 0.05)
+    top = x[under, 1] + radius[under]
+    assert (top - 0.05 <= 1e-3 * radius[under]).all()
+    assert np.isclose(top, 0.05, rtol=0, atol=1e-9).any()
+    # and none is inside a grain (the grains move in their own sub-steps before)
+    gap = np.linalg.norm(x[:, None, :2] - ex["sphere_x"][None], axis=2)
+    gap -= radius[:, None] + 0.5 * ex["sphere_diameter"][None]
+    assert gap.min() >= -1e-12
+
+
 def test_bubble_frames_and_totals(tmp_path):
     """Each frame has the bubbles as their own point set (``<name>_bubbles_NNNNNN.vtu``,
     part 2 of the pvd) with diameter, velocity and id; the totals probe gives their
     count, gas volume and how many escaped, as the state holds them."""
-    straight, _, _ = straight_and_split(CASE, NAME, 0.04, tmp_path)
+    # to 0.06 s: the shallow emitter's first bubbles (born from 0.01 s) have left by then
+    straight, _, _ = straight_and_split(CASE, NAME, 0.06, tmp_path)
     parts = pvd_parts(straight)
     assert set(parts) == {"0", "2"}
     assert [t for t, _ in parts["2"]] == [t for t, _ in parts["0"]]
@@ -61,7 +93,7 @@ def test_bubble_frames_and_totals(tmp_path):
     final, _ = read_checkpoint(newest_checkpoint(straight, NAME))
     ex = final.extra
     time, arrays = read_frame(straight / parts["2"][-1][1])
-    assert time == pytest.approx(0.04)
+    assert time == pytest.approx(0.06)
     n = len(ex["bubbles_volume"])
     assert n > 0 and arrays["x"].shape == (n, 3)
     np.testing.assert_array_equal(arrays["x"], ex["bubbles_x"])
@@ -71,9 +103,10 @@ def test_bubble_frames_and_totals(tmp_path):
     header, *rows = (straight / "probes" / "totals.csv").read_text().splitlines()
     columns = header.split(",")
     last = dict(zip(columns, map(float, rows[-1].split(",")), strict=True))
-    assert last["time"] == pytest.approx(0.04)
+    assert last["time"] == pytest.approx(0.06)
     assert last["bubbles"] == n
-    assert last["gas_volume"] == ex["bubbles_volume"].sum()
+    # 2D: per metre of depth, rows of spheres a particle spacing (5 mm) apart along z
+    assert last["gas_volume"] == 1.0 / 0.005 * ex["bubbles_volume"].sum()
     assert last["escaped_bubbles"] == ex["bubbles_counts"][ESCAPED] > 0
     # ``sphcli postprocess render`` draws them over the particles, one circle each
     fig, ax = plt.subplots()

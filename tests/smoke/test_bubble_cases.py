@@ -39,7 +39,8 @@ def test_bubbles_are_born_and_rise(path):
     x, v, volume = (state.extra[k] for k in ("bubbles_x", "bubbles_v", "bubbles_volume"))
     assert counts[EMITTED] >= 10, f"{path.name}: {counts[EMITTED]} bubbles emitted"
     assert c["bubbles"] == len(volume) > 0
-    assert c["gas_volume"] == volume.sum()
+    # per metre of depth in 2D (rows of spheres row_spacing apart along z)
+    assert c["gas_volume"] == sim.module("bubbles").system.per_depth * volume.sum()
     assert c["escaped_bubbles"] == counts[ESCAPED]
     # every bubble is one emitted, or a half of a split, less the merged and escaped
     assert len(volume) == counts[EMITTED] + counts[SPLIT] - counts[MERGED] - counts[ESCAPED]

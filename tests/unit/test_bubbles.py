@@ -18,6 +18,7 @@ from sphcli.cli import main
 from sphcli.io.checkpoints import read_checkpoint, write_checkpoint
 from sphcli.physics import kernels
 from sphcli.physics.bubbles import (
+    BOUNCED,
     DRAG_CLOSURES,
     EMITTED,
     ESCAPED,
@@ -35,6 +36,8 @@ from sphcli.physics.bubbles import (
     sphere_volume,
     wall_sites,
 )
+from sphcli.physics.dispersed import sample_fluid, scatter_reaction, scatter_shared
+from sphcli.physics.grains import initial_grains
 from sphcli.physics.pairs import pair_axes
 from sphcli.setup import build_simulation
 from sphcli.solver.neighbours import CellGrid, CellList
@@ -195,22 +198,24 @@ def emitting_system() -> BubbleSystem:
         Emitter("sparger", (0.4, 0.05, 0.0), (0.6, 0.07, 0.0), 300.0, 2e-3, 0.01, 0.3),
         Emitter("late", (0.1, 0.05, 0.0), (0.2, 0.06, 0.0), 77.7, 3e-3, 0.05),
     )
-    return system(dim=2, emitters=emitters, sites=(sites,), breakup_weber=2.0)
+    return system(dim=2, row_spacing=5e-3, emitters=emitters, sites=(sites,), breakup_weber=2.0)
 
 
 def test_nucleation_sites_on_a_floor_bear_rate_per_area_on_its_surface():
     """A 2D floor y < 0 of 3 layers, 40 particles wide at dx = 1 mm: sites on y = 0,
-    40 mm of wall (per metre of depth) x 500 /(s m^2) = 20 bubbles/s, born touching."""
+    40 mm of wall x 500 /(s m^2) = 20 spheres/s per metre of depth, born as rows 0.1 m
+    apart along z: 2 rows/s, born touching."""
     dx, n = 1e-3, 40
     gx, gy = np.meshgrid((np.arange(n) + 0.5) * dx, -(np.arange(3) + 0.5) * dx, indexing="ij")
     x = np.column_stack([gx.ravel(), gy.ravel()])
     sites = wall_sites(
-        "heater", (x, np.tile([0.0, 1.0], (len(x), 1)), -x[:, 1]), dx, 2, 500.0, 2e-4
+        "heater", (x, np.tile([0.0, 1.0], (len(x), 1)), -x[:, 1]), dx, 0.1, 500.0, 2e-4
     )
     assert len(sites.points) == n and np.abs(sites.points[:, 1]).max() < 1e-18
-    sysm = system(dim=2, sites=(sites,))
+    assert sites.areas.sum() == pytest.approx(n * dx * 0.1, rel=1e-14)
+    sysm = system(dim=2, row_spacing=0.1, sites=(sites,))
     st = sysm.initial_state(seed=5)
-    for k in range(1000):
+    for k in range(10000):
         sysm.emit(st, k * 1e-3, 1e-3)
     assert len(st) == 20
     np.testing.assert_allclose(st.x[:, 1], 1e-4, rtol=1e-12)
@@ -322,6 +327,28 @@ def test_case_keys_give_the_physics_parameters():
     assert p.closure == "tomiyama_pure" and p.dim == 2 and p.gravity == (0, -9.81, 0.0)
     assert p.emitters[0].lo == (0.09, 0.01, 0.0) and p.emitters[0].stop == 0.5
     assert p.breakup_weber == 3.0 and math.isinf(p.coalescence_velocity)
+    # 2D: a bubble stands for a row of spheres, by default a particle spacing apart
+    assert p.row_spacing == 0.01
+    assert bubble_parameters(case_from_dict(case_dict(row_spacing=0.02))).row_spacing == 0.02
+    assert BubbleSystem(p).per_depth == pytest.approx(100.0, rel=1e-15)
+
+
+def test_row_spacing_is_refused_in_3d():
+    data = case_dict(row_spacing=0.01)
+    data.update(dimensions=3, domain={"min": [0, 0, 0], "max": [0.2, 0.5, 0.2]})
+    data["gravity"] = [0, -9.81, 0]
+    data["bodies"][0]["shape"] = {"type": "box", "min": [0, 0, 0], "max": [0.2, 0.4, 0.2]}
+    data["bubbles"]["emitters"][0]["region"] = {
+        "type": "box",
+        "min": [0.09, 0.01, 0.09],
+        "max": [0.11, 0.02, 0.11],
+    }
+    with pytest.raises(CaseError) as info:
+        case_from_dict(data)
+    assert info.value.path == "bubbles.row_spacing"
+    assert "2D cases only" in str(info.value)
+    del data["bubbles"]["row_spacing"]
+    assert bubble_parameters(case_from_dict(data)).row_spacing is None
 
 
 @pytest.mark.parametrize(
@@ -338,6 +365,7 @@ def test_case_keys_give_the_physics_parameters():
             "not a wall body",
         ),
         ({"restitution": 1.5}, "bubbles.restitution", "less than or equal to 1"),
+        ({"row_spacing": 0.0}, "bubbles.row_spacing", "greater than 0"),
     ],
 )
 def test_bad_bubble_keys_are_refused_with_one_message(change, path, fragment):
@@ -359,38 +387,39 @@ def test_bad_bubble_keys_are_refused_with_one_message(change, path, fragment):
 # ---------------------------------------------------------------------------- coupled
 
 
-def coupled_sim(dx=2e-3, n=14, rho=998.2):
-    """A bare simulation of water at rest in a cube of n^3 particles (p = rho g (H - z),
-    the fluid not advanced), with the fluid sampled by physics/dispersed.py."""
+def coupled_sim(dx=2e-3, n=14, rho=998.2, dim=3):
+    """A bare simulation of water at rest in a cube (a square in 2D) of n^dim particles
+    (p = rho g (H - z), z the last axis, the fluid not advanced), with the fluid sampled
+    by physics/dispersed.py."""
     side = (np.arange(n) + 0.5) * dx
-    x = np.stack(np.meshgrid(side, side, side, indexing="ij"), axis=-1).reshape(-1, 3)
-    fluid = ParticleSet.empty("fluid", 3, len(x))
+    x = np.stack(np.meshgrid(*[side] * dim, indexing="ij"), axis=-1).reshape(-1, dim)
+    fluid = ParticleSet.empty("fluid", dim, len(x))
     fluid["x"] = x
     fluid["rho"] = np.full(len(x), rho)
-    fluid["mass"] = np.full(len(x), rho * dx**3)
-    fluid.arrays["p"] = rho * 9.81 * (n * dx - x[:, 2])
-    fluid.arrays["acc"] = np.zeros((len(x), 3))
+    fluid["mass"] = np.full(len(x), rho * dx**dim)
+    fluid.arrays["p"] = rho * 9.81 * (n * dx - x[:, -1])
+    fluid.arrays["acc"] = np.zeros((len(x), dim))
     mu = np.full(len(x), WATER["liquid_viscosity"])
     h = 1.3 * dx
-    kern = (0, h, kernels.normalisation(0, 3, h), 2.0 * h)
-    grid = CellGrid.build(np.zeros(3), np.full(3, n * dx), kern[3], np.zeros(3, dtype=bool))
+    kern = (0, h, kernels.normalisation(0, dim, h), 2.0 * h)
+    grid = CellGrid.build(np.zeros(dim), np.full(dim, n * dx), kern[3], np.zeros(dim, dtype=bool))
     cells = CellList(grid)
     cells.update(x)
     config = SimpleNamespace(
-        dim=3,
-        domain_lo=np.zeros(3),
-        domain_hi=np.full(3, n * dx),
+        dim=dim,
+        domain_lo=np.zeros(dim),
+        domain_hi=np.full(dim, n * dx),
         kern=kern,
         spacing=dx,
         integrator="predictor_corrector",
     )
-    state = SimpleNamespace(fluid=fluid, dt=1e-3, time=0.0, extra={}, counters={})
+    state = SimpleNamespace(fluid=fluid, wall=(), dt=1e-3, time=0.0, extra={}, counters={})
     return SimpleNamespace(
         state=state,
         config=config,
         grid=grid,
         grid_tuple=grid.kernel_tuple,
-        axes=pair_axes(3),
+        axes=pair_axes(dim),
         fluid_cells=cells,
         fluid_module=SimpleNamespace(particle_viscosity=lambda f: mu),
     )
@@ -423,6 +452,36 @@ def test_coupled_bubble_rises_at_terminal_velocity_and_returns_its_drag_to_the_f
     module.store(sim)
     again = BubbleModule(sim.config, sim.state, sysm)
     np.testing.assert_array_equal(again.bubbles.v, module.bubbles.v)
+
+
+def test_coupled_2d_bubble_row_gives_the_fluid_its_reaction_per_metre_of_depth():
+    """2D: a 1 mm bubble standing for a row of spheres 4 mm apart along z in hydrostatic
+    water rises at the same 0.2711 m/s as in 3D; the fluid (masses per metre of depth)
+    takes the row's reaction, 250 spheres per metre: sum m a = (buoyancy - weight -
+    the gas's momentum gain) / s, and the gas per metre of depth is V / s."""
+    sim = coupled_sim(dim=2, n=20)
+    spacing = 4e-3
+    params = BubbleParameters(**WATER, **AIR, gravity=G, dim=2, row_spacing=spacing)
+    module = BubbleModule(sim.config, sim.state, BubbleSystem(params))
+    module.bubbles.add(np.array([[0.02, 0.016, 0.0]]), np.zeros((1, 3)), sphere_volume([1e-3]))
+    fluid = sim.state.fluid
+    volume = float(sphere_volume(1e-3))
+    for _ in range(150):
+        fluid["acc"][:] = 0.0
+        module.bubbles.x[0, 1] = 0.016
+        v0 = module.bubbles.v.copy()
+        module.rates(sim, sim.state.time)
+        module.correct(sim, sim.state.dt)
+        gained = 1.2 * volume * (module.bubbles.v - v0)[0, :2] / sim.state.dt
+        pushed = (fluid["mass"][:, None] * fluid["acc"]).sum(axis=0)
+        np.testing.assert_allclose(
+            pushed + gained / spacing,
+            [0, (998.2 - 1.2) * volume * 9.81 / spacing],
+            rtol=1e-10,
+            atol=1e-15,
+        )
+    assert module.bubbles.v[0, 1] == pytest.approx(0.27114, rel=1e-4)
+    assert sim.state.counters["gas_volume"] == pytest.approx(volume / spacing, rel=1e-15)
 
 
 def test_coupled_bubble_above_the_water_leaves():
@@ -496,7 +555,8 @@ def test_nucleation_sites_from_a_case_lie_on_the_heater_surface():
     top = sites.normals[:, 1] > 0.9
     np.testing.assert_allclose(sites.points[top, 1], 0.02, atol=1e-12)
     assert sites.points[:, 0].min() >= 0.05 and sites.points[:, 0].max() <= 0.15
-    assert sites.areas.sum() == pytest.approx(len(sites.areas) * case.particles.spacing)
+    # 2D: each site is a spacing of wall times the row spacing (default the spacing)
+    assert sites.areas.sum() == pytest.approx(len(sites.areas) * case.particles.spacing**2)
 
 
 def test_validate_names_the_bubble_sources():
@@ -505,3 +565,144 @@ def test_validate_names_the_bubble_sources():
     assert "bubbles: 1 emitters (200 bubbles/s), 0 nucleation sites, drag tomiyama_pure" in (
         result.output
     )
+
+
+# ---------------------------------------------------------------------------- walls, grains
+
+
+def plate_under(dx, y0, width, layers=3):
+    """A 2D horizontal plate of wall particles above y0 (its lower surface), facing
+    down: (x, v, normal, depth, back) and its cell list on a grid of cells 2.6 dx."""
+    gx, gy = np.meshgrid(
+        (np.arange(int(width / dx)) + 0.5) * dx, y0 + (np.arange(layers) + 0.5) * dx, indexing="ij"
+    )
+    x = np.column_stack([gx.ravel(), gy.ravel()])
+    walls = (x, np.zeros_like(x), np.tile([0.0, -1.0], (len(x), 1)), x[:, 1] - y0, np.zeros(len(x)))
+    grid = CellGrid.build(np.zeros(2), np.array([width, y0 + 0.02]), 2.6 * dx, np.zeros(2, bool))
+    cells = CellList(grid)
+    cells.update(x)
+    return walls, cells, grid
+
+
+def test_a_bubble_rising_under_a_plate_stops_below_it_and_stays_out():
+    """A 2 mm bubble rising at its terminal velocity (0.288 m/s) under a plate at
+    y = 0.05 (dx = 2 mm, steps of 1 ms): it bounces at e = 0.5, less each time, comes to
+    rest with its top at the surface within 30 ms of the first contact, stays there,
+    and never enters the plate."""
+    dx, y0 = 2e-3, 0.05
+    walls, cells, grid = plate_under(dx, y0, 0.04)
+    sysm = system(dim=2, row_spacing=dx)
+    st = state_of([[0.0203, 0.02, 0.0]], [[0.0, 0.0, 0.0]], [2e-3])
+    bins = CellList(grid)
+    dt, radius = 1e-3, 1e-3
+    tops, hits = [], []
+    for _ in range(300):
+        sysm.advance(st, still(1), dt)
+        bins.update(np.ascontiguousarray(st.x[:, :2]))
+        cells_ = (bins.cell_of, cells.cell_start, cells.cell_order)
+        hits.append(sysm.walls(st, walls, cells_, grid.kernel_tuple, dx, 2.6 * dx, dt))
+        tops.append(st.x[0, 1] + radius)
+    tops, hits = np.array(tops), np.array(hits)
+    assert tops.max() <= y0 * (1 + 1e-15)  # never in the plate
+    first, last = np.flatnonzero(hits)[[0, -1]]
+    assert 2 <= hits.sum() <= 6 and last - first < 30  # a few bounces, dying out
+    assert (tops[last:] == y0).all()  # then at rest against it
+    assert st.v[0, 1] == 0.0 and st.x[0, 0] == 0.0203  # no sideways drift
+
+
+def test_a_fast_bubble_bounces_off_a_wall_at_the_restitution():
+    """A bubble that was clear of the plate at the start of the step and is in it at
+    the end bounces with -e times its approach velocity, and is put back on the surface."""
+    dx, y0 = 2e-3, 0.05
+    walls, cells, grid = plate_under(dx, y0, 0.04)
+    sysm = system(dim=2, row_spacing=dx, restitution=0.6)
+    dt = 1e-3
+    st = state_of([[0.011, y0 - 1e-3 + 2e-4, 0.0]], [[0.1, 0.5, 0.0]], [2e-3])  # moved 0.5 mm
+    bins = CellList(grid)
+    bins.update(np.ascontiguousarray(st.x[:, :2]))
+    hits = sysm.walls(
+        st,
+        walls,
+        (bins.cell_of, cells.cell_start, cells.cell_order),
+        grid.kernel_tuple,
+        dx,
+        2.6 * dx,
+        dt,
+    )
+    assert hits == 1 and st.counts[BOUNCED] == 1
+    assert st.v[0, 1] == pytest.approx(-0.3, rel=1e-13) and st.v[0, 0] == 0.1
+    assert st.x[0, 1] == pytest.approx(y0 - 1e-3, rel=1e-14)
+
+
+@pytest.mark.parametrize("length", [None, 6e-3])
+def test_a_bubble_against_a_grain_conserves_momentum(length):
+    """A 3 mm bubble driven into a grain (a 4 mm glass sphere, or a rod of spheres 6 mm
+    long, tilted and spinning): the bubble's inertia (rho_g + C_am rho_l) V and the
+    grain exchange the impulse, so linear and angular momentum (about the origin: the
+    grain's centre of mass and spin, the bubble's centre) are conserved to round-off,
+    and the approach of the contact turns into -e times it."""
+    q = np.array([[math.cos(0.3), 0.0, math.sin(0.3) * 0.6, math.sin(0.3) * 0.8]])
+    extra = initial_grains(
+        np.array([[0.01, 0.02, 0.005]]),
+        q,
+        np.array([[0.01, -0.02, 0.0]]),
+        [4e-3],
+        [np.nan if length is None else length],
+        [0],
+        [2500.0],
+    )
+    extra["grain_momentum"][:] = [[1e-9, -2e-9, 3e-9]]
+    sysm = system(restitution=0.7)
+    rho_l = WATER["liquid_density"]
+    mass = (AIR["gas_density"] + 0.5 * rho_l) * float(sphere_volume(3e-3))
+    sphere = extra["sphere_x"][-1]
+    touch = sphere + np.array([0.6, 0.64, 0.48]) * 3.4e-3  # 0.1 mm overlap
+    st = state_of([touch], [[-0.2, -0.3, 0.1]], [3e-3])
+
+    def momenta():
+        linear = mass * st.v[0] + extra["grain_mass"][0] * extra["grain_v"][0]
+        angular = mass * np.cross(st.x[0], st.v[0]) + extra["grain_momentum"][0]
+        angular += extra["grain_mass"][0] * np.cross(extra["grain_x"][0], extra["grain_v"][0])
+        return linear, angular
+
+    linear, angular = momenta()
+    n = np.array([0.6, 0.64, 0.48])
+    approach = (st.v[0] - extra["sphere_v"][-1]) @ n
+    x_before = st.x[0].copy()
+    assert sysm.grains(st, extra, 1e-3) == 1
+    # the bubble is put back to touching along n: the angular momentum of its move is
+    # that of a shift along the line of action, so compare at the old centre
+    np.testing.assert_allclose(st.x[0] - sphere, n * 3.5e-3, rtol=1e-12)
+    st.x[0] = x_before
+    after_linear, after_angular = momenta()
+    np.testing.assert_allclose(after_linear, linear, rtol=0, atol=1e-16 * np.abs(linear).max())
+    np.testing.assert_allclose(after_angular, angular, rtol=0, atol=1e-15 * np.abs(angular).max())
+    # the contact point's approach turns into -e times it (a rod's spheres follow the
+    # grain's new angular velocity too)
+    separation = (st.v[0] - extra["sphere_v"][-1]) @ n
+    assert separation == pytest.approx(-0.7 * approach, rel=1e-12)
+
+
+def test_scatter_with_the_samples_kernel_sums_is_the_two_sweep_scatter_bit_for_bit():
+    """The bubbles scatter their reactions with the kernel sums their sample took
+    (dispersed.scatter_shared): the same accelerations as dispersed.scatter_reaction,
+    which sums the kernel again, bit for bit."""
+    sim = coupled_sim()
+    rng = np.random.default_rng(5)
+    points = rng.uniform(0.0, 0.028, (40, 3))
+    bins = CellList(sim.grid)
+    bins.update(points)
+    fluid = sim.state.fluid
+    mu = np.full(len(fluid), 1e-3)
+    sample = np.zeros((len(points), 10))
+    fcells = (sim.fluid_cells.cell_start, sim.fluid_cells.cell_order)
+    args = (sim.axes, (points, bins.cell_of))
+    where = (fcells, sim.grid_tuple, sim.config.kern)
+    fields = (fluid["x"], fluid["v"], fluid["rho"], fluid["p"], fluid["mass"], mu)
+    sample_fluid(*args, fields, *where, sample)
+    force = rng.normal(0.0, 1e-3, (len(points), 3))
+    two, one = np.zeros_like(fluid["acc"]), np.zeros_like(fluid["acc"])
+    scatter_reaction(*args, force, (fluid["x"], fluid["mass"]), *where, two)
+    scatter_shared(*args, force, sample[:, -1].copy(), (fluid["x"], fluid["mass"]), *where, one)
+    assert np.abs(two).max() > 0
+    np.testing.assert_array_equal(one, two)

@@ -97,3 +97,19 @@ def test_resume_within_round_off_keeps_the_frame(tmp_path):
 def test_resume_without_frames_starts_at_zero(tmp_path):
     resumed = FrameWriter.resume(tmp_path, "case", ["pressure"], time=1.0)
     assert resumed.write(make_state(3, 1.5)).name == "case_000000.vtu"
+
+
+def test_an_empty_point_set_reads_back_with_its_field_data(tmp_path):
+    """A point set with no points at a frame time (no bubbles born yet) reads back as
+    empty arrays with its time and counters (meshio alone cannot read such a piece)."""
+    from sphcli.io.frames import write_vtu
+
+    path = tmp_path / "empty.vtu"
+    fields = {"diameter": np.zeros(0), "velocity": np.zeros((0, 3)), "id": np.zeros(0, np.int64)}
+    write_vtu(path, np.zeros((0, 3)), fields, 0.25, counters={"bubbles": 0.0, "escaped": 3.0})
+    t, arrays = read_frame(path)
+    assert t == 0.25
+    assert arrays["x"].shape == (0, 3)
+    assert arrays["velocity"].shape == (0, 3)
+    assert arrays["id"].dtype == np.int64 and len(arrays["diameter"]) == 0
+    assert arrays["_counters"] == {"bubbles": 0.0, "escaped": 3.0}

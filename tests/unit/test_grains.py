@@ -14,6 +14,7 @@ from sphcli.case import load_case
 from sphcli.cli import main
 from sphcli.grain_setup import STEP_FRACTION
 from sphcli.physics import grains as gr
+from sphcli.physics import rigid as rigid_module
 from sphcli.physics.dispersed import (
     SCHILLER_NAUMANN,
     coupling_force,
@@ -22,14 +23,14 @@ from sphcli.physics.dispersed import (
     scatter_reaction,
 )
 from sphcli.physics.pairs import pair_axes, stencil_offsets
-from sphcli.setup import build_config, build_state
+from sphcli.setup import build_config, build_simulation, build_state
 from sphcli.solver.neighbours import CellGrid, CellList
 from sphcli.solver.state import ParticleSet
 
 GLASS = {"density": 2500.0, "youngs": 1.0e7, "poisson": 0.3}
 
 
-def tables(law=gr.HERTZ_MINDLIN, e=0.5, mu=0.3, d=1e-3, reach=2e-3, fraction=None):
+def tables(law=gr.HERTZ_MINDLIN, e=0.5, mu=0.3, d=1e-3, reach=2e-3, fraction=None, roll=0.0):
     if fraction is None:
         fraction = STEP_FRACTION["hertz_mindlin" if law == gr.HERTZ_MINDLIN else "linear"]
     return gr.grain_tables(
@@ -43,6 +44,7 @@ def tables(law=gr.HERTZ_MINDLIN, e=0.5, mu=0.3, d=1e-3, reach=2e-3, fraction=Non
         reach,
         SCHILLER_NAUMANN,
         fraction,
+        [roll],
     )
 
 
@@ -88,7 +90,7 @@ def grain_sim(x, v, t, wall=None, lo=(-0.02, -0.02, -0.02), hi=(0.02, 0.02, 0.02
         t.density,
     )
     module = gr.GrainModule(config, state, t, initial)
-    sim = SimpleNamespace(state=state, config=config, walls_moving=False)
+    sim = SimpleNamespace(state=state, config=config, walls_moving=False, module=lambda name: None)
     return sim, module
 
 
@@ -175,6 +177,55 @@ def test_sliding_on_the_floor_is_capped_by_coulomb():
     assert v[0] == pytest.approx(5.0 / 7.0 * 0.1, rel=0.01)
     # rolling without slip: v = -w_y R... w_y R = v_x
     assert w[1] * 0.5e-3 == pytest.approx(v[0], rel=0.01)
+
+
+def test_rolling_friction_stops_a_rolling_sphere_and_then_holds_it():
+    """A sphere rolling on the floor at 10 mm/s with mu_r = 0.1 stops under the full
+    rolling torque mu_r R m g: a = mu_r g R^2 / (I + m R^2) = mu_r g / 1.4, so it rolls
+    v0^2 / (2 a) = 71 um; at rest the rolling spring holds it (model C of Ai et al.)."""
+    g = np.array([0.0, 0.0, -9.81])
+    t = tables(gr.HERTZ_MINDLIN, e=0.5, mu=0.3, roll=0.1)
+    sim, module = grain_sim([[0.0, 0.0, 0.5e-3]], [[0.0, 0.0, 0.0]], t, floor(0.5e-3, n=40))
+    module.gravity = g
+    run(sim, module, 1e-4, 200)  # settle
+    ex = sim.state.extra
+    x0 = ex["grain_x"][0, 0]
+    v0 = 0.01
+    ex["grain_v"][0, 0] = v0
+    ex["grain_w"][0, 1] = v0 / 0.5e-3
+    ex["grain_momentum"][0] = ex["grain_inertia"][0] * ex["grain_w"][0]
+    module.place(sim.state)
+    run(sim, module, 1e-4, 400)
+    assert ex["grain_x"][0, 0] - x0 == pytest.approx(v0**2 / (2.0 * 0.1 * 9.81 / 1.4), rel=0.03)
+    assert np.abs(ex["grain_v"][0]).max() < 1e-6
+    # the spring torque at the floor is within its cap mu_r R F_n, F_n = m g
+    held = np.linalg.norm(ex["sphere_wall_roll"][0], axis=1).max()
+    assert 0.0 < held <= 0.1 * 0.5e-3 * ex["grain_mass"][0] * 9.81 * (1.0 + 1e-6)
+
+
+def test_grains_out_of_reach_take_one_grain_step_per_fluid_step():
+    """A fluid step in which no contact is possible is one grain step; near the floor
+    or another grain it is sub-stepped at the grain step, and the rebounds stay at e."""
+    t = tables(gr.HERTZ_MINDLIN, e=0.5, mu=0.0)
+    dt = 1e-4
+    full = math.ceil(dt / t.dt - 1e-9)
+    sim, module = grain_sim(
+        [[0.0, 0.0, 5e-3], [-8e-3, 0.0, 12e-3], [8e-3, 0.0, 12e-3]],
+        [[0.0, 0.0, -0.5], [0.3, 0.0, 0.0], [-0.3, 0.0, 0.0]],
+        t,
+        floor(0.5e-3, n=20),
+    )
+    ex = sim.state.extra
+    counts = []
+    for _ in range(300):
+        module.cells.update(ex["sphere_x"])
+        counts.append(module.sub_steps(sim, np.zeros((3, 3)), np.zeros((3, 3)), dt))
+        module.correct(sim, dt)
+    assert counts[0] == 1 and full in counts and set(counts) == {1, full}
+    v = ex["grain_v"]
+    assert v[0, 2] / 0.5 == pytest.approx(0.5, rel=0.02)
+    assert (v[2, 0] - v[1, 0]) / 0.6 == pytest.approx(0.5, rel=0.02)
+    assert counts[-1] == 1
 
 
 def test_mean_wall_plane_of_a_tilted_floor():
@@ -371,6 +422,74 @@ def test_reaction_returns_the_force_to_the_fluid_exactly():
     total = (m[:, None] * acc).sum(axis=0)
     np.testing.assert_allclose(total, -force.sum(axis=0), rtol=0, atol=1e-19)
     assert stencil_offsets(3).shape == (9, 2)
+
+
+# ---------------------------------------------------------------------------- rigid bodies
+
+RIGID_CASE = Path(__file__).resolve().parents[1] / "data" / "grains_rigid_3d.yaml"
+
+
+def momenta(sim):
+    """(linear momentum, angular momentum about the origin) of grains and rigid bodies."""
+    ex = sim.state.extra
+    rigid = sim.module("rigid")
+    m = ex["grain_mass"][:, None]
+    linear = (m * ex["grain_v"]).sum(axis=0)
+    angular = (np.cross(ex["grain_x"], m * ex["grain_v"]) + ex["grain_momentum"]).sum(axis=0)
+    for b, row in zip(rigid.bodies, ex["rigid"], strict=True):
+        u = row[rigid_module.VELOCITY]
+        linear = linear + b.mass * u
+        angular = angular + np.cross(row[rigid_module.POSITION], b.mass * u)
+        angular = angular + row[rigid_module.MOMENTUM]
+    return linear, angular
+
+
+@pytest.mark.parametrize("integrator", ["predictor_corrector", "symplectic"])
+def test_grain_on_a_free_box_exchanges_momentum(integrator):
+    """A grain thrown slanting onto a free box, off its centre (tests/data/
+    grains_rigid_3d.yaml, gravity off): the box takes the opposite impulse and angular
+    impulse of the wall contact, so the total linear momentum and the angular momentum
+    about the origin stay as they were, to round-off (issue 16)."""
+    case = load_case(RIGID_CASE, [f"numerics.integrator={integrator}"])
+    sim = build_simulation(case)
+    linear0, angular0 = momenta(sim)
+    touched = 0
+    while sim.state.time < case.time.end - 1e-12:
+        sim.step()
+        touched += bool(np.abs(sim.state.extra["sphere_wall_spring"]).any())
+    linear, angular = momenta(sim)
+    row = sim.state.extra["rigid"][0]
+    # the grain rebounded over several fluid steps, and the box was pushed and turned
+    assert touched > 5 and sim.state.extra["grain_v"][0, 2] > 0.0
+    assert row[rigid_module.VELOCITY][2] < -0.01
+    assert np.abs(row[rigid_module.MOMENTUM]).max() > 0.1 * np.abs(angular0).max()
+    assert np.abs(linear - linear0).max() <= 1e-12 * np.abs(linear0).max()
+    assert np.abs(angular - angular0).max() <= 1e-12 * np.abs(angular0).max()
+
+
+def test_plane_of_a_rigid_body_is_owned_by_it():
+    """A sphere on a floor whose left half belongs to a free rigid body (row 0) and
+    right half to a fixed wall sees one plane, owned by row 0 with its half of the weight;
+    a floor of two bodies' particles is marked -2 (``owned_wall_planes``)."""
+    dx = 0.5e-3
+    wall = floor(dx)
+    x = np.array([[0.0, 0.0, 0.4e-3]])
+    grid = CellGrid.build(np.full(3, -0.01), np.full(3, 0.01), 2.5e-3, np.zeros(3, bool))
+    cells = CellList(grid)
+    cells.update(wall["x"])
+    own = CellList(grid)
+    own.update(x)
+    left = np.where(wall["x"][:, 0] < 0.0, 0, -1).astype(np.int64)
+    walls = (wall["x"], wall["v"], wall["normal"], wall["depth"], wall["back"])
+    args = (own.cell_of[0], 0.5e-3, 1.5e-3, walls)
+    rest = ((cells.cell_start, cells.cell_order), grid.kernel_tuple, (3, gr.ALIGNED, 0.7))
+    out = gr.owned_wall_planes(0, x, *args, left, *rest)
+    chosen, planes, wsum, owned, owning = out[0], out[1], out[2], out[7], out[8]
+    assert planes == 1 and owning[chosen[0]] == 0
+    assert owned[chosen[0]] / wsum[chosen[0]] == pytest.approx(0.5, abs=1e-12)
+    two = np.where(wall["x"][:, 0] < 0.0, 0, 1).astype(np.int64)
+    out = gr.owned_wall_planes(0, x, *args, two, *rest)
+    assert out[8][out[0][0]] == -2
 
 
 # ---------------------------------------------------------------------------- case input

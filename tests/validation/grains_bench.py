@@ -172,7 +172,7 @@ def run_periodic_momentum(integrator: str = "predictor_corrector") -> Result:
 # ---------------------------------------------------------------------------- packed bed
 
 CREEP_TOL = 1e-3  # [diameters per second]
-BED_REST = 0.6  # [s] the bed is at rest from here on
+BED_REST = 0.6  # [s] the bed is at rest from here on (from 0.35 s: fastest grain 4.5e-7 m/s)
 
 
 def run_packed_bed() -> Result:

@@ -61,9 +61,9 @@ def terminal_velocity(closure: str, d: float, rho_p: float) -> float:
 def rise(closure: str, d: float, rho_p: float, dt: float, depth=0.3, at=0.4, end=2.0):
     """Release at rest ``depth`` under the surface y = 0; returns the vertical velocity
     at time ``at``, and the state and time when the bubble has left (or at ``end``)."""
-    sysm = BubbleSystem(
-        BubbleParameters(RHO_L, MU_L, rho_p, SIGMA, (0.0, -G, 0.0), closure=closure, dim=2)
-    )
+    # 2D: a row of bubbles 5 mm apart along z; the spacing enters only the liquid's share
+    params = (RHO_L, MU_L, rho_p, SIGMA, (0.0, -G, 0.0))
+    sysm = BubbleSystem(BubbleParameters(*params, closure=closure, dim=2, row_spacing=5e-3))
     st = BubbleState.empty(0)
     st.add(np.array([[0.0, -depth, 0.0]]), np.zeros((1, 3)), np.array([sphere_volume(d)]))
     still = Sample(np.zeros((1, 3)), np.array([[0.0, G, 0.0]]), np.zeros((1, 3)))

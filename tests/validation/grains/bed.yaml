@@ -2,9 +2,13 @@
 #   e = 0.5, mu = 0.5, rolling friction 0.05) poured from random places in a 24 x 24 mm
 #   box settle under gravity into a bed; after it has come to rest (t > 0.6 s) no grain
 #   creeps faster than 1e-3 diameters per second (grains_bench.run_packed_bed). No fluid.
+#   Measured: 1.7e-10 d/s; the fastest grain moves at 4.5e-7 m/s at t = 0.35 s, 1e-12 m/s
+#   at 0.6 s and 3e-14 m/s at the end (the rolling friction of Ai et al.'s model C; the
+#   constant torque of their model A left grains flipping their spin every grain step
+#   and the bed creeping at 3.5e-3 d/s).
 # Rolling friction: ideal spheres (mu_r = 0) on a flat floor roll for ever; a grain of
-#   this bed does (0.15 d/s at t = 1 s), so the bed is of real, not ideal, spheres.
-# Expected runtime: about 20 s.
+#   this bed does (0.12 d/s at t = 1 s), so the bed is of real, not ideal, spheres.
+# Expected runtime: about 15-20 s (70-90 s on a cold numba cache).
 name: grain_bed
 dimensions: 3
 domain:

@@ -2,16 +2,13 @@
 tests/validation/grains_bench.py, at the default resolution here and at a finer one in
 scripts/validate.py): a 1 mm glass sphere settling in water at Schiller-Naumann's
 terminal velocity, grain-wall and grain-grain impacts, the coupled momentum of a
-periodic box of water and grains, and a packed bed at rest. The settling sphere and
-the packed bed are in ``pytest -m slow`` only (150 s and 84 s on a cold cache: the
-default suite must stay under 15 minutes on 2 cores)."""
+periodic box of water and grains, and a packed bed at rest."""
 
 import pytest
 from grains_bench import run_impact, run_packed_bed, run_periodic_momentum, run_settling
 from validation_bench import assert_checks
 
 
-@pytest.mark.slow  # 150 s on a cold cache (one grain sub-stepped 45 times per fluid step)
 def test_glass_sphere_settles_at_schiller_naumann_velocity():
     res = run_settling()
     print(res.summary())
@@ -35,13 +32,6 @@ def test_periodic_box_momentum_is_time_times_the_grains_weight(integrator):
     assert_checks(res)
 
 
-@pytest.mark.slow  # 84 s; the miss is reported by scripts/validate.py grain_packed_bed
-@pytest.mark.xfail(
-    strict=True,
-    reason="issue 16 validation 6 missed: the fastest grain creeps 3.5e-3 d/s over t in"
-    " (0.6, 1.0] s (tolerance 1e-3; 0.15 d/s without rolling friction, a sphere rolling"
-    " on the floor): a residual jitter of 2e-5 m/s in the bed",
-)
 def test_packed_bed_stays_at_rest():
     res = run_packed_bed()
     print(res.summary())

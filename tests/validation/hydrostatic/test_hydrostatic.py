@@ -13,16 +13,7 @@ METHODS = ("mdbc", "dynamic_particles")
 
 @pytest.fixture(
     scope="module",
-    params=[
-        pytest.param(
-            (dim, m),
-            id=f"{dim}d-{m}",
-            # 150 s on a cold cache: the 3D tank on mDBC walls is in pytest -m slow
-            marks=pytest.mark.slow if (dim, m) == (3, "mdbc") else (),
-        )
-        for dim in (2, 3)
-        for m in METHODS
-    ],
+    params=[pytest.param((dim, m), id=f"{dim}d-{m}") for dim in (2, 3) for m in METHODS],
 )
 def result(request):
     dim, method = request.param
