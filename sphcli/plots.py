@@ -94,7 +94,8 @@ def render_frames(
         ax.set_title(f"{field} at t = {t:.4g} s{where}")
         fig.tight_layout()
         out = out_dir / f"{field}_{path.stem}.png"
-        fig.savefig(out, dpi=120)
+        # a narrow window leaves the equal-aspect axes a strip of the figure: crop it
+        fig.savefig(out, dpi=120, bbox_inches="tight")
         plt.close(fig)
         paths.append(out)
     return paths
