@@ -214,12 +214,12 @@ def load_sweep(path: str | Path) -> Sweep:
     right kind there), empty value lists, zip lists of unequal length, and metrics
     naming a probe or column the base case does not have.
     """
-    from sphcli.case.loader import _read_text
+    from sphcli.case.loader import read_case_text
 
     path = Path(path)
     file = str(path)
     try:
-        text = _read_text(path)
+        text = read_case_text(path)
     except CaseError as exc:
         raise CaseError(exc.message.replace("case file", "sweep file"), file=file) from None
     data, lines = parse_yaml(text, file=file)
@@ -264,7 +264,7 @@ def load_sweep(path: str | Path) -> Sweep:
                 line=lines.get(("base",)),
             ) from None
         raise
-    base_data, base_lines = parse_yaml(_read_text(base_path), file=str(base_path))
+    base_data, base_lines = parse_yaml(read_case_text(base_path), file=str(base_path))
 
     if spec.mode == "zip":
         lengths = {k: len(v) for k, v in spec.parameters.items()}

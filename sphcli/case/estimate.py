@@ -121,7 +121,7 @@ def check_memory(case: Case, bytes_per_particle: int = DEFAULT_BYTES_PER_PARTICL
     Returns ``{"particles", "bytes", "available"}``; raises ``CaseError`` at
     ``particles.spacing`` when the estimate exceeds the available memory.
     """
-    from sphcli.case.loader import CaseError, _line_for
+    from sphcli.case.loader import CaseError, line_for
 
     total = sum(estimate_particles(case).values())
     need = total * bytes_per_particle
@@ -134,7 +134,7 @@ def check_memory(case: Case, bytes_per_particle: int = DEFAULT_BYTES_PER_PARTICL
             " use a larger spacing",
             file=source if source is not None else "<case>",
             path="particles.spacing",
-            line=_line_for(("particles", "spacing"), case._lines),
+            line=line_for(("particles", "spacing"), case._lines),
         )
     return {"particles": total, "bytes": need, "available": available}
 

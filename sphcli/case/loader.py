@@ -218,7 +218,9 @@ def parse_yaml(text: str, file: str | None = None) -> tuple[Any, dict[Loc, int]]
     return data, lines
 
 
-def _read_text(path: Path) -> str:
+def read_case_text(path: Path) -> str:
+    """The text of a case (or sweep) file; a CaseError naming it where it is missing, a
+    folder, unreadable or not UTF-8 text."""
     try:
         raw = path.read_bytes()
     except FileNotFoundError:
@@ -503,7 +505,8 @@ def _data_path(loc: tuple, data: Any, keep_last: bool) -> Loc:
     return tuple(path)
 
 
-def _line_for(path: Loc, lines: dict[Loc, int]) -> int | None:
+def line_for(path: Loc, lines: dict[Loc, int]) -> int | None:
+    """The line of the key ``path``, or of its nearest parent that has one (None)."""
     for n in range(len(path), -1, -1):
         line = lines.get(path[:n])
         if line is not None:
@@ -549,7 +552,7 @@ def _issues_from(
             CaseIssue(
                 message=msg,
                 path=format_path(loc),
-                line=_line_for(loc, lines),
+                line=line_for(loc, lines),
                 file=file,
                 origin=origin,
             )
@@ -644,7 +647,7 @@ def case_from_dict(
                     CaseIssue(
                         message=f"file not found: {resolved}",
                         path=format_path(loc),
-                        line=_line_for(loc, lines),
+                        line=line_for(loc, lines),
                         file=file,
                     )
                 )
@@ -676,7 +679,7 @@ def load_case(
     (``estimate.check_memory``). Every failure is a ``CaseError``.
     """
     path = Path(path)
-    text = _read_text(path)
+    text = read_case_text(path)
     data, lines = parse_yaml(text, file=str(path))
     if data is None:
         raise CaseError("the case file is empty", file=path)

@@ -25,7 +25,14 @@ import numpy as np
 from numba import njit, prange
 from scipy.spatial import cKDTree
 
-from sphcli.geometry.shapes import GeometryError, Polygon, Shape, _as_points, _get, _resolve
+from sphcli.geometry.shapes import (
+    GeometryError,
+    Polygon,
+    Shape,
+    as_points,
+    model_value,
+    resolve_path,
+)
 
 __all__ = [
     "TriangleMesh",
@@ -272,11 +279,11 @@ class TriangleMesh(Shape):
 
     def winding_number(self, points) -> np.ndarray:
         """Generalised winding number (1 inside, 0 outside for a closed surface)."""
-        p = np.ascontiguousarray(_as_points(points, 3))
+        p = np.ascontiguousarray(as_points(points, 3))
         return _winding_number(p, self._tri)
 
     def unsigned_distance(self, points):
-        p = np.ascontiguousarray(_as_points(points, 3))
+        p = np.ascontiguousarray(as_points(points, 3))
         if p.shape[0] == 0:
             return np.empty(0)
         _, first = self._tree.query(p, k=1)
@@ -458,9 +465,9 @@ def read_surface(path: Path, dim: int) -> tuple[np.ndarray, str, np.ndarray]:
 
 
 def _transform_args(model: Any, dim: int):
-    scale = _get(model, "scale")
-    rotate = _get(model, "rotate")
-    translate = _get(model, "translate")
+    scale = model_value(model, "scale")
+    rotate = model_value(model, "rotate")
+    translate = model_value(model, "translate")
     if scale is not None:
         s = np.asarray(scale, dtype=np.float64).reshape(-1)
         if s.size not in (1, dim):
@@ -485,10 +492,10 @@ def _transform_args(model: Any, dim: int):
 
 def load_mesh_shape(model: Any, dim: int, base_dir: Path | str = ".") -> Shape:
     """Build the shape of a ``mesh`` model: `TriangleMesh` in 3D, `Polygon` in 2D."""
-    file = _get(model, "file")
+    file = model_value(model, "file")
     if file is None:
         raise GeometryError("mesh: missing 'file'")
-    path = _resolve(Path(base_dir), file)
+    path = resolve_path(Path(base_dir), file)
     if not path.is_file():
         raise GeometryError(f"{file}: file not found (looked in {path.parent})")
     scale, rotate, translate = _transform_args(model, dim)

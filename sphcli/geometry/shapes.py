@@ -58,7 +58,8 @@ class GeometryError(Exception):
     """
 
 
-def _as_points(points: np.ndarray, dim: int) -> np.ndarray:
+def as_points(points: np.ndarray, dim: int) -> np.ndarray:
+    """``points`` as float64 rows of ``dim`` components (one point may be a vector)."""
     p = np.asarray(points, dtype=np.float64)
     if p.ndim == 1:
         p = p.reshape(1, -1)
@@ -128,10 +129,10 @@ class Box(Shape):
         self.dim = self.lo.size
 
     def signed_distance(self, points):
-        return _box_sd(_as_points(points, self.dim), self.lo, self.hi)
+        return _box_sd(as_points(points, self.dim), self.lo, self.hi)
 
     def band_distance(self, points):
-        p = _as_points(points, self.dim)
+        p = as_points(points, self.dim)
         c = 0.5 * (self.lo + self.hi)
         half = 0.5 * (self.hi - self.lo)
         return np.max(np.abs(p - c) - half, axis=1)
@@ -151,7 +152,7 @@ class Box(Shape):
         if face not in BOX_FACES or BOX_FACES[face][0] >= self.dim:
             raise GeometryError(f"box: unknown face {face!r}; expected one of {self.face_names()}")
         axis, side = BOX_FACES[face]
-        p = _as_points(points, self.dim)
+        p = as_points(points, self.dim)
         if side > 0:
             return p[:, axis] > self.hi[axis] + tol
         return p[:, axis] < self.lo[axis] - tol
@@ -168,7 +169,7 @@ class Sphere(Shape):
         self.dim = self.center.size
 
     def signed_distance(self, points):
-        p = _as_points(points, self.dim)
+        p = as_points(points, self.dim)
         return np.sqrt(np.sum((p - self.center) ** 2, axis=1)) - self.radius
 
     def bounds(self):
@@ -200,7 +201,7 @@ class Cylinder(Shape):
         self.dim = 3
 
     def signed_distance(self, points):
-        p = _as_points(points, 3) - self.center
+        p = as_points(points, 3) - self.center
         t = p @ self.axis
         radial = np.sqrt(np.maximum(np.sum(p * p, axis=1) - t * t, 0.0))
         d0 = radial - self.radius
@@ -290,7 +291,7 @@ class Polygon(Shape):
         self._b = np.ascontiguousarray(b)
 
     def signed_distance(self, points):
-        p = _as_points(points, 2)
+        p = as_points(points, 2)
         return _segments_sd(
             np.ascontiguousarray(p[:, 0]),
             np.ascontiguousarray(p[:, 1]),
@@ -385,7 +386,7 @@ class HeightMap(Shape):
         return self.base + z
 
     def _parts(self, points):
-        p = _as_points(points, self.dim)
+        p = as_points(points, self.dim)
         hor = p[:, :-1]
         vertical = p[:, -1] - self.surface(hor)
         hsd = _box_sd(hor, self.hlo, self.hhi)
@@ -466,14 +467,15 @@ class Difference(Shape):
 # --- building shapes from case models -------------------------------------------------
 
 
-def _get(model: Any, name: str, default: Any = None) -> Any:
+def model_value(model: Any, name: str, default: Any = None) -> Any:
+    """The field ``name`` of a shape's case model or of a plain dict."""
     if isinstance(model, dict):
         return model.get(name, default)
     return getattr(model, name, default)
 
 
 def _vector(model: Any, name: str, dim: int, kind: str) -> np.ndarray:
-    value = _get(model, name)
+    value = model_value(model, name)
     if value is None:
         raise GeometryError(f"{kind}: missing {name!r}")
     v = np.asarray(value, dtype=np.float64).reshape(-1)
@@ -482,7 +484,8 @@ def _vector(model: Any, name: str, dim: int, kind: str) -> np.ndarray:
     return v
 
 
-def _resolve(base_dir: Path, file: Any) -> Path:
+def resolve_path(base_dir: Path, file: Any) -> Path:
+    """A geometry file's path, relative ones taken from ``base_dir`` (the case's folder)."""
     p = Path(str(file))
     return p if p.is_absolute() else Path(base_dir) / p
 
@@ -517,22 +520,22 @@ def load_heightmap(model: Any, dim: int, base_dir: Path) -> HeightMap:
     otherwise a single row or column of heights at nodes ``cell`` apart. In 3D the file
     is a grid whose rows are lines of constant y (row 0 at the origin's y).
     """
-    file = _get(model, "file")
+    file = model_value(model, "file")
     if file is None:
         raise GeometryError("heightmap: missing 'file'")
-    path = _resolve(base_dir, file)
+    path = resolve_path(base_dir, file)
     if not path.is_file():
         raise GeometryError(f"{file}: file not found (looked in {path.parent})")
     try:
         data = np.load(path) if path.suffix.lower() == ".npy" else _read_table(path)
     except (OSError, ValueError) as exc:
         raise GeometryError(f"{file}: cannot read heightmap: {exc}") from None
-    origin = _get(model, "origin")
+    origin = model_value(model, "origin")
     o = np.zeros(dim) if origin is None else np.asarray(origin, dtype=np.float64).reshape(-1)
     if o.size not in (dim - 1, dim):
         raise GeometryError(f"heightmap: origin has {o.size} components, expected {dim}")
     base = float(o[dim - 1]) if o.size == dim else 0.0
-    cell = _get(model, "cell")
+    cell = model_value(model, "cell")
     data = np.asarray(data, dtype=np.float64)
     try:
         if dim == 2 and data.ndim == 2 and data.shape[1] == 2 and path.suffix.lower() != ".npy":
@@ -557,24 +560,24 @@ def build_shape(model: Any, dim: int, base_dir: Path | str = ".") -> Shape:
     Raises `GeometryError` with a message naming the problem (and file, if any).
     """
     base_dir = Path(base_dir)
-    kind = _get(model, "type")
+    kind = model_value(model, "type")
     if kind == "box":
         return Box(_vector(model, "min", dim, "box"), _vector(model, "max", dim, "box"))
     if kind == "sphere":
-        return Sphere(_vector(model, "center", dim, "sphere"), float(_get(model, "radius")))
+        return Sphere(_vector(model, "center", dim, "sphere"), float(model_value(model, "radius")))
     if kind == "cylinder":
         if dim != 3:
             raise GeometryError("cylinder: only in 3D (use a box in 2D)")
         return Cylinder(
             _vector(model, "center", 3, "cylinder"),
             _vector(model, "axis", 3, "cylinder"),
-            float(_get(model, "radius")),
-            float(_get(model, "length")),
+            float(model_value(model, "radius")),
+            float(model_value(model, "length")),
         )
     if kind == "polygon":
         if dim != 2:
             raise GeometryError("polygon: only in 2D (use a mesh in 3D)")
-        pts = np.asarray(_get(model, "points"), dtype=np.float64)
+        pts = np.asarray(model_value(model, "points"), dtype=np.float64)
         if pts.ndim != 2 or pts.shape[1] != 2:
             raise GeometryError("polygon: points must be a list of [x, y] pairs")
         return Polygon(pts)
@@ -585,7 +588,7 @@ def build_shape(model: Any, dim: int, base_dir: Path | str = ".") -> Shape:
     if kind == "heightmap":
         return load_heightmap(model, dim, base_dir)
     if kind in ("union", "difference"):
-        children = _get(model, "shapes") or []
+        children = model_value(model, "shapes") or []
         shapes = [build_shape(m, dim, base_dir) for m in children]
         return Union(shapes) if kind == "union" else Difference(shapes)
     raise GeometryError(f"unknown shape type {kind!r}")
