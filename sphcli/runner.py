@@ -467,7 +467,7 @@ def start_run(
                     CheckpointManager(files.checkpoints, case.name, case.checkpoint.keep),
                     quiet,
                 )
-            except Diverged as exc:  # the initial state fails (its first dt below dt_min)
+            except Diverged as exc:  # a non-finite initial state
                 reason = str(exc)
                 message = f"error: the run diverged: {reason}"
                 return _ended_in_setup(RunRecord(files, first), "diverged", reason, message)

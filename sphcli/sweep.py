@@ -526,7 +526,7 @@ def _execute(case_data: dict, root: Path, base_dir: str, source: str, action: st
             code = start_run(case, root, quiet=True)
     except CaseError as exc:
         return "failed", str(exc)
-    except Diverged as exc:  # before the time loop (the first dt below dt_min)
+    except Diverged as exc:  # a non-finite state before the time loop (a restart)
         return "diverged", str(exc)
     except KeyboardInterrupt:  # filling particles or compiling: nothing saved
         return "failed", "interrupted before the time loop started; --resume re-runs it"

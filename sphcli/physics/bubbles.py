@@ -441,11 +441,13 @@ def bubble_walls(x, v, radius, which, walls, cells, grid, consts, hits):
     extra, cap, slots, aligned, same_plane, restitution, touching, dt = consts
     dim = walls[0].shape[1]
     planes_consts = (slots, aligned, same_plane)
+    no_owners = np.zeros(0, dtype=np.int64)  # bubbles push no rigid body
     for q in prange(which.shape[0]):
         i = which[q]
         ri = radius[i]
-        chosen, planes, wsum, hsum, nsum, vsum, nearest = wall_planes(
-            i, x, cell_of[i], ri, min(ri + extra, cap), walls, cells[1:], grid, planes_consts
+        reach = min(ri + extra, cap)
+        chosen, planes, wsum, hsum, nsum, vsum, nearest, _, _ = wall_planes(
+            i, x, cell_of[i], ri, reach, walls, no_owners, cells[1:], grid, planes_consts
         )
         # a face the bubble touches has a particle of its first layer (dx / 2 behind it,
         # dx apart) within this distance of the centre; the tangent planes of a convex

@@ -100,7 +100,7 @@ the tangential and rolling springs of each plane are kept with its normal and fo
 again by it.
 
 Reaction on free rigid bodies (physics/rigid.py): a plane's group of wall particles
-may hold particles of a free rigid body (``owned_wall_planes``). For the force F on the
+may hold particles of a free rigid body (``wall_planes``). For the force F on the
 sphere (F_n n + F_t) and its rolling torque M, the body takes the share
 s = sum_{k of the body} w_k / sum_k w_k of the opposite force and torque about its
 centre of mass c, at the sphere's contact point x - R n:
@@ -152,7 +152,7 @@ from sphcli.physics.dispersed import (
     coupling_force,
     fluid_fraction,
     sample_fluid,
-    scatter_reaction,
+    scatter_shared,
 )
 from sphcli.physics.module import PhysicsError, PhysicsModule
 from sphcli.physics.pairs import cell_coords, neighbour_row
@@ -578,17 +578,7 @@ def contact_possible(axes, spheres, cells, walls, grid, consts):
 
 
 @njit(cache=True, inline="always")
-def wall_planes(i, x, cell, radius, reach, walls, cells, grid, consts):
-    """The wall planes of ``owned_wall_planes`` without their owners (the bubbles',
-    physics/bubbles.bubble_walls): its first seven results."""
-    chosen, planes, wsum, hsum, nsum, vsum, nearest, _, _ = owned_wall_planes(
-        i, x, cell, radius, reach, walls, np.zeros(0, dtype=np.int64), cells, grid, consts
-    )
-    return chosen, planes, wsum, hsum, nsum, vsum, nearest
-
-
-@njit(cache=True, inline="always")
-def owned_wall_planes(i, x, cell, radius, reach, walls, owner, cells, grid, consts):
+def wall_planes(i, x, cell, radius, reach, walls, owner, cells, grid, consts):
     """The wall planes a sphere of ``radius`` [m] at ``x[i]`` (on the grid's ``cell``)
     sees among the wall particles within ``reach`` [m] of its centre (module docstring,
     "Walls"), and which free rigid body owns each.
@@ -732,7 +722,7 @@ def wall_contacts(axes, grains, wall_history, walls, rigid, cells, grid, tables,
     planes_consts = (slots, aligned, same_plane)
     for i in prange(x.shape[0]):
         ri = radius[i]
-        chosen, planes, wsum, hsum, nsum, vsum, nearest, owned, owning = owned_wall_planes(
+        chosen, planes, wsum, hsum, nsum, vsum, nearest, owned, owning = wall_planes(
             i,
             x,
             grain_cell[i],
@@ -1268,10 +1258,11 @@ class GrainModule(PhysicsModule):
                 sample,
             )
             coupling_force(self.tables.closure, ex["sphere_v"], drag, share, sample, eps, force)
-            scatter_reaction(
+            scatter_shared(
                 sim.axes,
                 (x, bins.cell_of),
                 force,
+                np.ascontiguousarray(sample[:, -1]),
                 (fluid["x"], fluid["mass"]),
                 fcells,
                 sim.grid_tuple,
@@ -1319,7 +1310,7 @@ class GrainModule(PhysicsModule):
         tables = self.tables.kernel_tuple
         grid = self.grid.kernel_tuple
         rigid = sim.module("rigid")
-        owner, centre = self.rigid_owners(sim, rigid)
+        wall_owner, centre = self.rigid_owners(sim, rigid)
         reaction = (
             np.full((ns, WALL_SLOTS), -1, dtype=np.int64),
             np.zeros((ns, WALL_SLOTS, 3)),
@@ -1347,7 +1338,7 @@ class GrainModule(PhysicsModule):
                     spheres[:6],
                     (ex["sphere_wall_spring"], ex["sphere_wall_roll"]),
                     (wall["x"], wall["v"], wall["normal"], wall["depth"], wall["back"]),
-                    (owner, centre),
+                    (wall_owner, centre),
                     (self.cells.cell_of, self.wall_cells.cell_start, self.wall_cells.cell_order),
                     grid,
                     tables,
@@ -1365,10 +1356,11 @@ class GrainModule(PhysicsModule):
 
     def rigid_owners(self, sim, rigid):
         """(the rigid-state row of each wall particle's body, -1 off the free rigid
-        bodies; each row's centre of mass (rows, 3)) for ``wall_contacts``."""
+        bodies, empty where the case has none; each row's centre of mass (rows, 3)) for
+        ``wall_contacts``."""
         wall = sim.state.wall
         if rigid is None:
-            return np.full(len(wall), -1, dtype=np.int64), np.zeros((0, 3))
+            return np.zeros(0, dtype=np.int64), np.zeros((0, 3))
         rows = rigid.table(sim.state)
         return rigid.row_of[wall["body"]], np.ascontiguousarray(rows[:, RIGID_POSITION])
 

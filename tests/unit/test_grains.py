@@ -470,7 +470,7 @@ def test_grain_on_a_free_box_exchanges_momentum(integrator):
 def test_plane_of_a_rigid_body_is_owned_by_it():
     """A sphere on a floor whose left half belongs to a free rigid body (row 0) and
     right half to a fixed wall sees one plane, owned by row 0 with its half of the weight;
-    a floor of two bodies' particles is marked -2 (``owned_wall_planes``)."""
+    a floor of two bodies' particles is marked -2 (``wall_planes``)."""
     dx = 0.5e-3
     wall = floor(dx)
     x = np.array([[0.0, 0.0, 0.4e-3]])
@@ -483,12 +483,12 @@ def test_plane_of_a_rigid_body_is_owned_by_it():
     walls = (wall["x"], wall["v"], wall["normal"], wall["depth"], wall["back"])
     args = (own.cell_of[0], 0.5e-3, 1.5e-3, walls)
     rest = ((cells.cell_start, cells.cell_order), grid.kernel_tuple, (3, gr.ALIGNED, 0.7))
-    out = gr.owned_wall_planes(0, x, *args, left, *rest)
+    out = gr.wall_planes(0, x, *args, left, *rest)
     chosen, planes, wsum, owned, owning = out[0], out[1], out[2], out[7], out[8]
     assert planes == 1 and owning[chosen[0]] == 0
     assert owned[chosen[0]] / wsum[chosen[0]] == pytest.approx(0.5, abs=1e-12)
     two = np.where(wall["x"][:, 0] < 0.0, 0, 1).astype(np.int64)
-    out = gr.owned_wall_planes(0, x, *args, two, *rest)
+    out = gr.wall_planes(0, x, *args, two, *rest)
     assert out[8][out[0][0]] == -2
 
 
