@@ -596,6 +596,21 @@ def fill_bodies(
     return bodies
 
 
+def _body_blocks(
+    case: Case, fills: list[tuple[int, np.ndarray]], role: str
+) -> list[tuple[int, slice, np.ndarray]]:
+    """(body index, slice, lattice points) of each body of ``role`` in ``fills``: the
+    particles of a body are one block of its set, in the order of ``fills``, so a set-up
+    step on one body works on the slice and the fill, without gathering a copy."""
+    blocks = []
+    offset = 0
+    for i, pts in fills:
+        if case.bodies[i].role == role:
+            blocks.append((i, slice(offset, offset + len(pts)), pts))
+            offset += len(pts)
+    return blocks
+
+
 def _filled_set(
     case: Case, config: SolverConfig, fills: list[tuple[int, np.ndarray]], role: str
 ) -> ParticleSet:
@@ -603,14 +618,11 @@ def _filled_set(
     body, material, mass rho0 dx^d, density rho0 and the initial velocity."""
     dim = case.dimensions
     dx = case.particles.spacing
-    fills = [(i, pts) for i, pts in fills if case.bodies[i].role == role]
-    ps = ParticleSet.empty(role, dim, sum(len(p) for _, p in fills))
-    offset = 0
+    blocks = _body_blocks(case, fills, role)
+    ps = ParticleSet.empty(role, dim, sum(len(p) for _, _, p in blocks))
     mats = config.materials
-    for i, pts in fills:
+    for i, sl, pts in blocks:
         body = case.bodies[i]
-        sl = slice(offset, offset + len(pts))
-        offset += len(pts)
         mat = mats.index(body.material)
         ps["x"][sl] = pts
         ps["body"][sl] = i
@@ -628,16 +640,13 @@ def build_fluid(
     density of a hydrostatic or prescribed initial pressure."""
     fluid = _filled_set(case, config, fills, "fluid")
     dx = case.particles.spacing
-    for i, body in enumerate(case.bodies):
-        if body.role != "fluid":
-            continue
-        sel = np.flatnonzero(fluid["body"] == i)
-        pts = fluid["x"][sel]
+    for i, sl, pts in _body_blocks(case, fills, "fluid"):
+        body = case.bodies[i]
         mat = config.materials.index(body.material)
         if body.initial.hydrostatic:
-            fluid["rho"][sel] = _hydrostatic_density(config, mat, pts, dx)
+            fluid["rho"][sl] = _hydrostatic_density(config, mat, pts, dx)
         elif body.initial.pressure is not None:
-            fluid["rho"][sel] = _pressure_density(case, config, i, mat, pts)
+            fluid["rho"][sl] = _pressure_density(case, config, i, mat, pts)
     return fluid
 
 
@@ -728,7 +737,7 @@ def _hydrostatic_walls(config: SolverConfig, fluid: ParticleSet, wall: ParticleS
     axis, g = _up(config)
     if g == 0.0 or not len(fluid) or not len(wall):
         return
-    tree = cKDTree(fluid["x"])
+    tree = cKDTree(fluid["x"], copy_data=False)  # not changed while the tree lives
     dist, nearest = tree.query(wall["x"], distance_upper_bound=config.support)
     near = np.isfinite(dist)
     if not near.any():
@@ -756,6 +765,7 @@ def build_state(case: Case, config: SolverConfig) -> SimulationState:
     sets = {"fluid": fluid, "wall": wall}
     if has_solids(case):
         sets["solid"] = build_solid(case, config, fills)
+    del fills  # the sets hold copies: freed before the walls' search tree below
     if has_colour(case):
         _initial_colour(case, [ps for name, ps in sets.items() if name != "wall"])
     if any(b.initial.hydrostatic for b in case.bodies if b.role == "fluid"):

@@ -5,8 +5,8 @@ axis, with ``origin`` the domain's min corner. A box ``[0, a]`` filled at spacin
 points at dx/2, 3dx/2, ...; the wall layers behind its faces sit at -dx/2, -3dx/2, ...,
 exactly one spacing from the nearest fluid particles.
 
-Large regions are processed in slabs of at most ``_BLOCK`` lattice points, so memory
-stays bounded by the output.
+Large regions are processed in slabs of at most ``_BLOCK`` lattice points, and large
+point sets tested ``_BLOCK`` points at a time, so memory stays bounded by the output.
 """
 
 from __future__ import annotations
@@ -28,7 +28,9 @@ __all__ = [
     "behind_walls",
 ]
 
-_BLOCK = 1 << 20
+# a slab's indices, positions and distance temporaries are several (n, dim) arrays: at
+# 2^16 points a few MB, against the fill's own output (a million points: 24 MB)
+_BLOCK = 1 << 16
 _EPS = 1e-9  # relative tolerance (in spacings) for points exactly on a box bound
 
 
@@ -258,7 +260,8 @@ def remove_close(points: np.ndarray, others: np.ndarray, distance: float) -> np.
         return np.zeros(0, dtype=bool)
     if o.shape[0] == 0:
         return np.ones(p.shape[0], dtype=bool)
-    d, _ = cKDTree(o).query(p, k=1, distance_upper_bound=distance * (1.0 + 1e-12) + 1e-300)
+    tree = cKDTree(o, copy_data=False)  # o is not changed while the tree lives
+    d, _ = tree.query(p, k=1, distance_upper_bound=distance * (1.0 + 1e-12) + 1e-300)
     return d > distance
 
 
@@ -317,8 +320,19 @@ def behind_walls(walls: Sequence[tuple[Shape, str, Sequence[str]]], points) -> n
     containers hold fluid together: a point in one tank is not behind a second tank
     beside it (nor behind a glass modelled as a container standing in it). With a
     single container this is `behind_wall` of that container.
+
+    The points are tested ``_BLOCK`` at a time: the tests' copies, masks and distances
+    of a whole fill would be several times the fill.
     """
     p = np.asarray(points, dtype=np.float64)
+    out = np.empty(len(p), dtype=bool)
+    for start in range(0, len(p), _BLOCK):
+        out[start : start + _BLOCK] = _behind_walls_block(walls, p[start : start + _BLOCK])
+    return out
+
+
+def _behind_walls_block(walls: Sequence[tuple[Shape, str, Sequence[str]]], p) -> np.ndarray:
+    """`behind_walls` of one block of points ``p`` (n, dim)."""
     containers = [w for w in walls if w[1] == "inside"]
     out = np.ones(len(p), dtype=bool) if containers else np.zeros(len(p), dtype=bool)
     for shape, side, faces in containers:

@@ -125,3 +125,15 @@ def test_behind_wall_rules():
     assert not behind_walls([], p).any()
     with pytest.raises(GeometryError, match="box only"):
         behind_wall(Sphere([0.0, 0.0], 1.0), p, "inside", ["+y"])
+
+
+def test_behind_walls_of_many_points_is_the_rule_point_by_point():
+    # a fill of a few hundred thousand points is tested in blocks: no block seam shows
+    rng = np.random.default_rng(3)
+    p = rng.uniform(-0.5, 1.5, size=(300_000, 2))
+    walls = [
+        (Box([0.0, 0.0], [1.0, 1.0]), "inside", ["+y"]),
+        (Sphere([0.5, 0.3], 0.2), "outside", []),
+    ]
+    pieces = np.concatenate([behind_walls(walls, q) for q in np.array_split(p, 1000)])
+    np.testing.assert_array_equal(behind_walls(walls, p), pieces)

@@ -38,6 +38,18 @@ def test_box_fill_count_and_positions():
     assert len(as_set(f, dx, origin)) == f.shape[0]
 
 
+def test_fill_of_many_slabs_is_the_whole_lattice_filtered_in_order():
+    # 400 x 400 lattice points in the disc's bounding box, processed in several slabs:
+    # the same points, bit for bit and in the same order, as the whole lattice filtered
+    dx = 0.001
+    disc = Sphere([0.25, 0.25], 0.2)
+    k = np.stack(np.meshgrid(np.arange(50, 450), np.arange(50, 450), indexing="ij"), axis=-1)
+    lattice = (k.reshape(-1, 2) + 0.5) * dx
+    np.testing.assert_array_equal(
+        fill_points(disc, dx, [0.0, 0.0]), lattice[disc.contains(lattice)]
+    )
+
+
 def test_tank_band_open_top():
     dx, layers = 0.01, 3
     origin = [-0.05, -0.05]
