@@ -84,7 +84,7 @@ from numba import njit, prange
 from sphcli.physics.fluid import tait_pressure
 from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import FieldSpec, PhysicsModule
-from sphcli.physics.pairs import cell_coords, neighbour_row
+from sphcli.physics.pairs import cell_coords, neighbour_row, spread_index, spread_slots
 from sphcli.solver.neighbours import CellList, wrap_periodic
 
 WALL_FORCE = 0
@@ -228,7 +228,11 @@ def wall_continuity(axes, wall, fluid, cells, grid, kern, drho_w):
     three = len(axes) == 3
     support2 = support * support
     inv_h = 1.0 / h
-    for k in prange(n):
+    rows, slots = spread_slots(n)
+    for turn in prange(slots):
+        k = spread_index(turn, rows)
+        if k >= n:
+            continue
         if method[k] != DYNAMIC_PARTICLES:
             drho_w[k] = 0.0
             continue
@@ -377,7 +381,11 @@ def mdbc_wall_density(axes, ghost, wall, fluid, cells, grid, kern, limits, scrat
     xw, cell_of_w = wall
     three = len(axes) == 3
     n = 4 if three else 3
-    for g in prange(xg.shape[0]):
+    rows, slots = spread_slots(xg.shape[0])
+    for turn in prange(slots):
+        g = spread_index(turn, rows)
+        if g >= xg.shape[0]:
+            continue
         a = scratch[g, :, :n]
         b = scratch[g, :, n]
         a[:, :] = 0.0
@@ -596,7 +604,11 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
     three = len(axes) == 3
     support2 = support * support
     inv_h = 1.0 / h
-    for k in prange(n):
+    rows, slots = spread_slots(n)
+    for turn in prange(slots):
+        k = spread_index(turn, rows)
+        if k >= n:
+            continue
         cx, cy, cz = cell_coords(cell_of_w[k], ncell)
         nz = normal[k, 2] if three else 0.0
         mk = massw[k]

@@ -36,6 +36,11 @@ pass is 18 % faster than with ``three`` read from the array shape at run time).
 import numpy as np
 from numba import njit
 
+#: the spread order of parallel loops over wall particles (``spread_index``): runs of
+#: SPREAD_RUN consecutive particles, dealt out SPREAD runs apart
+SPREAD = 16
+SPREAD_RUN = 32
+
 
 def pair_axes(dim: int) -> tuple[int, ...]:
     """The ``axes`` argument of the pair kernels for ``dim`` dimensions."""
@@ -107,3 +112,32 @@ def cell_coords(c, ncell):
     cx = c % nx
     rest = c // nx
     return cx, rest % ny, rest // ny
+
+
+@njit(cache=True, inline="always")
+def spread_slots(n):
+    """(rows, slots) of a loop over ``n`` particles in spread order (``spread_index``):
+    rows = ceil(runs / SPREAD) for the ceil(n / SPREAD_RUN) runs of the set, and
+    ``slots`` = rows x SPREAD x SPREAD_RUN >= n."""
+    runs = (n + SPREAD_RUN - 1) // SPREAD_RUN
+    rows = (runs + SPREAD - 1) // SPREAD
+    return rows, rows * SPREAD * SPREAD_RUN
+
+
+@njit(cache=True, inline="always")
+def spread_index(slot, rows):
+    """The particle that ``slot`` of a spread-order loop visits, or one at or past the
+    end, to skip. The set is cut into runs of SPREAD_RUN consecutive particles (kept
+    together for the caches) and the runs are visited as the transpose of a rows x
+    SPREAD table: run r rows + j of the loop is run j SPREAD + r of the set.
+
+    numba splits a ``prange`` into one contiguous range of slots per thread, which in
+    spread order covers the whole set, a run every SPREAD runs, not one part of it. A
+    wall set lists its bodies one after another and only some of it meets fluid: in
+    index order one thread did all the wall continuity of benchmark case a on 2 threads
+    (all 3,334 fluid neighbours in the first half of the tank), and of case c (3D,
+    300k) 89 % of it. (numba's ``parallel_chunksize`` would deal out chunks instead;
+    numba 0.68 with the omp and workqueue layers ignores it, measured.)"""
+    turn = slot // SPREAD_RUN
+    run = (turn % rows) * SPREAD + turn // rows
+    return run * SPREAD_RUN + slot % SPREAD_RUN

@@ -10,29 +10,28 @@ h^2 / (24 nu), below Morris' 0.125 h^2 / nu for h = 1.3 dx.
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 
-@njit(cache=True)
+@njit(parallel=True, cache=True)
 def max_norms(v, acc):
-    """(max |v|, max |a|) over particles; also False when any value is not finite."""
+    """(max |v|, max |a|) over particles; also False when any value is not finite
+    (a non-finite square compares False, so it is counted apart from the maxima)."""
     n, dim = v.shape
     vmax = 0.0
     amax = 0.0
-    finite = True
-    for i in range(n):
+    bad = 0
+    for i in prange(n):
         sv = 0.0
         sa = 0.0
         for d in range(dim):
             sv += v[i, d] * v[i, d]
             sa += acc[i, d] * acc[i, d]
         if not (np.isfinite(sv) and np.isfinite(sa)):
-            finite = False
-        if sv > vmax:
-            vmax = sv
-        if sa > amax:
-            amax = sa
-    return np.sqrt(vmax), np.sqrt(amax), finite
+            bad += 1
+        vmax = max(vmax, sv)
+        amax = max(amax, sa)
+    return np.sqrt(vmax), np.sqrt(amax), bad == 0
 
 
 def stable_dt_limit(h: float, c_max: float, nu_max: float, vmax: float, amax: float) -> float:

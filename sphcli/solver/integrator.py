@@ -19,6 +19,15 @@ is gone at cfl = 0.1; the predictor-corrector is stable at 0.25, hence the defau
 
 The time step is cfl times the smallest step limit of the physics modules
 (physics/module.py; the fluid's in physics/timestep.py).
+
+Each stage of a step is one parallel loop per particle set, in place: a loop's launch
+on 2 threads costs about as much as the loop itself for 20k particles, and with the
+kicks, drifts, copies and extrapolations as separate loops (nine per set in the
+midpoint scheme) the integration phase of benchmark case a took 196 us per step on 2
+threads, more than its 153 us on one (90 and 131 us fused, with the step's other
+per-particle loops made parallel: solver/simulation.py). Every kernel evaluates the
+scheme's expressions in the order of the equations above, so the fused forms give the
+same bits as the stage-by-stage ones (tests/unit/test_integrator.py).
 """
 
 from numba import njit, prange
@@ -34,6 +43,42 @@ def kick_velocity(v, acc, half_dt):
 
 
 @njit(parallel=True, cache=True)
+def kick_drift(x, v, acc, half_dt, dt):
+    """Leapfrog's first half: v += half_dt a, then x += dt v (in place)."""
+    n, dim = v.shape
+    for i in prange(n):
+        for d in range(dim):
+            vi = v[i, d] + half_dt * acc[i, d]
+            v[i, d] = vi
+            x[i, d] += dt * vi
+
+
+@njit(parallel=True, cache=True)
+def predict_midpoint(x, v, acc, v0, half_dt):
+    """Predictor of the midpoint scheme: v += half_dt a and x += half_dt v0 (in place;
+    ``v0`` is the velocity at the start of the step)."""
+    n, dim = v.shape
+    for i in prange(n):
+        for d in range(dim):
+            v[i, d] += half_dt * acc[i, d]
+            x[i, d] += half_dt * v0[i, d]
+
+
+@njit(parallel=True, cache=True)
+def correct_midpoint(x, v, acc, x0, v0, half_dt):
+    """Corrector of the midpoint scheme from the start values ``x0``, ``v0`` and the
+    midpoint acceleration: v_h = v0 + half_dt a, x_h = x0 + half_dt v_h, then
+    x = 2 x_h - x0 and v = 2 v_h - v0 (in place)."""
+    n, dim = v.shape
+    for i in prange(n):
+        for d in range(dim):
+            vh = v0[i, d] + half_dt * acc[i, d]
+            xh = x0[i, d] + half_dt * vh
+            x[i, d] = 2.0 * xh - x0[i, d]
+            v[i, d] = 2.0 * vh - v0[i, d]
+
+
+@njit(parallel=True, cache=True)
 def kick_density(rho, drho, half_dt):
     """rho += half_dt drho (in place)."""
     for i in prange(rho.shape[0]):
@@ -41,12 +86,18 @@ def kick_density(rho, drho, half_dt):
 
 
 @njit(parallel=True, cache=True)
-def drift(x, v, dt):
-    """x += dt v (in place)."""
-    n, dim = x.shape
-    for i in prange(n):
-        for d in range(dim):
-            x[i, d] += dt * v[i, d]
+def kick_from(y, y_half, rate, half_dt):
+    """y = y_half + half_dt rate: leapfrog's second half of an integrated field."""
+    for i in prange(y.shape[0]):
+        y[i] = y_half[i] + half_dt * rate[i]
+
+
+@njit(parallel=True, cache=True)
+def correct_midpoint_field(y, y0, rate, half_dt):
+    """Corrector of an integrated field: y = 2 (y0 + half_dt rate) - y0 (in place)."""
+    for i in prange(y.shape[0]):
+        yh = y0[i] + half_dt * rate[i]
+        y[i] = 2.0 * yh - y0[i]
 
 
 @njit(parallel=True, cache=True)
@@ -56,12 +107,3 @@ def half_and_predict(rho, drho, dt, rho_half):
         r = rho[i]
         rho_half[i] = r + 0.5 * dt * drho[i]
         rho[i] = r + dt * drho[i]
-
-
-@njit(parallel=True, cache=True)
-def extrapolate(y, y0):
-    """y = 2 y - y0, the last stage of the midpoint predictor-corrector (in place)."""
-    flat = y.reshape(-1)
-    flat0 = y0.reshape(-1)
-    for i in prange(flat.shape[0]):
-        flat[i] = 2.0 * flat[i] - flat0[i]

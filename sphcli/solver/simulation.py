@@ -38,7 +38,14 @@ from sphcli.solver import outlets
 from sphcli.solver.config import SolverConfig
 from sphcli.solver.inlets import emit, impose_buffer_velocity
 from sphcli.solver.motion import apply_wall_motion
-from sphcli.solver.neighbours import CellGrid, CellList, outside_box, wrap_periodic
+from sphcli.solver.neighbours import (
+    CellGrid,
+    CellList,
+    count_outside_box,
+    outside_box,
+    particles_in_marked_cells,
+    wrap_periodic,
+)
 from sphcli.solver.state import SimulationState
 
 __all__ = ["WALL_FIELDS", "Diverged", "Simulation", "StepInfo"]
@@ -159,7 +166,7 @@ class Simulation:
             self._walls_binned = True
         if len(wall):
             for name, cells in self.cells.items():
-                self.near_walls[name] = np.flatnonzero(self.wall_near[cells.cell_of])
+                self.near_walls[name] = particles_in_marked_cells(cells.cell_of, self.wall_near)
             #: the fluid's ``near_walls`` (physics/boundary.py, physics/thermal.py)
             self.fluid_near_walls = self.near_walls["fluid"]
 
@@ -245,13 +252,16 @@ class Simulation:
         cfg = self.config
         lo = np.asarray(cfg.domain_lo, dtype=float)
         hi = np.asarray(cfg.domain_hi, dtype=float)
+        periodic = bool(np.any(cfg.periodic))
         for name in self.moving:
             pset = self.state.sets[name]
-            wrap_periodic(pset["x"], self.grid.lo, self.grid.period)
-            gone = outside_box(pset["x"], lo, hi, self.grid.period)
-            count = int(gone.sum())
+            if not len(pset):
+                continue
+            if periodic:
+                wrap_periodic(pset["x"], self.grid.lo, self.grid.period)
+            count = count_outside_box(pset["x"], lo, hi, self.grid.period)
             if count:
-                pset.take(~gone)
+                pset.take(~outside_box(pset["x"], lo, hi, self.grid.period))
                 self.state.counters["left_domain"] += count
 
     def _reorder(self) -> None:
@@ -318,8 +328,7 @@ class Simulation:
         st = self.state
         dt = st.dt
         for pset in self._moving_sets():
-            integ.kick_velocity(pset["v"], pset["acc"], 0.5 * dt)
-            integ.drift(pset["x"], pset["v"], dt)
+            integ.kick_drift(pset["x"], pset["v"], pset["acc"], 0.5 * dt, dt)
         for module in self.modules:
             module.predict(self, dt)
         self.remove_exits()
@@ -332,8 +341,7 @@ class Simulation:
         self.evaluate_rates(st.time)
         # the rate arrays may be new objects if the pass reallocated; read them again
         for (y, half), (_, _, rate) in zip(halves, self._integrated_arrays(), strict=True):
-            y[:] = half
-            integ.kick_density(y, rate, 0.5 * dt)
+            integ.kick_from(y, half, rate, 0.5 * dt)
         for pset in self._moving_sets():
             integ.kick_velocity(pset["v"], pset["acc"], 0.5 * dt)
         for module in self.modules:
@@ -349,24 +357,16 @@ class Simulation:
         ]
         starts = [self._scratch(f"{key}.start", y) for key, y, _ in self._integrated_arrays()]
         for pset, (_, v0) in zip(moving, starts_xv, strict=True):
-            integ.kick_velocity(pset["v"], pset["acc"], 0.5 * dt)
-            integ.drift(pset["x"], v0, 0.5 * dt)
+            integ.predict_midpoint(pset["x"], pset["v"], pset["acc"], v0, 0.5 * dt)
         for _, y, rate in self._integrated_arrays():
             integ.kick_density(y, rate, 0.5 * dt)
         for module in self.modules:
             module.predict(self, dt)
         self.evaluate_rates(st.time + 0.5 * dt)
         for pset, (x0, v0) in zip(moving, starts_xv, strict=True):
-            pset["v"][:] = v0
-            integ.kick_velocity(pset["v"], pset["acc"], 0.5 * dt)
-            pset["x"][:] = x0
-            integ.drift(pset["x"], pset["v"], 0.5 * dt)
-            integ.extrapolate(pset["x"], x0)
-            integ.extrapolate(pset["v"], v0)
+            integ.correct_midpoint(pset["x"], pset["v"], pset["acc"], x0, v0, 0.5 * dt)
         for (_, y, rate), y0 in zip(self._integrated_arrays(), starts, strict=True):
-            y[:] = y0
-            integ.kick_density(y, rate, 0.5 * dt)
-            integ.extrapolate(y, y0)
+            integ.correct_midpoint_field(y, y0, rate, 0.5 * dt)
         for module in self.modules:
             module.correct(self, dt)
         self.remove_exits()
