@@ -113,3 +113,21 @@ def test_an_empty_point_set_reads_back_with_its_field_data(tmp_path):
     assert arrays["velocity"].shape == (0, 3)
     assert arrays["id"].dtype == np.int64 and len(arrays["diameter"]) == 0
     assert arrays["_counters"] == {"bubbles": 0.0, "escaped": 3.0}
+
+
+def test_arrays_longer_than_one_encoding_chunk_read_back_exactly(tmp_path):
+    """Fields and points of several encoding chunks (``ENCODE_CHUNK`` bytes each, and
+    a last partial one) read back bit for bit, the points given as a function."""
+    from sphcli.io.frames import ENCODE_CHUNK, write_vtu
+
+    rng = np.random.default_rng(4)
+    n = 3 * ENCODE_CHUNK // 24 + 7  # (n, 3) float64: three chunks and a part
+    points = rng.standard_normal((n, 3))
+    fields = {"velocity": rng.standard_normal((n, 3)), "id": np.arange(n, dtype=np.int64)}
+    path = tmp_path / "big.vtu"
+    write_vtu(path, lambda: points.copy(), fields, 1.5)
+    t, arrays = read_frame(path)
+    assert t == 1.5
+    np.testing.assert_array_equal(arrays["x"], points)
+    np.testing.assert_array_equal(arrays["velocity"], fields["velocity"])
+    np.testing.assert_array_equal(arrays["id"], fields["id"])
