@@ -14,6 +14,13 @@
 #   both resolutions (piston L = 3.01 m at 0.05 m, 3.06 m at 0.025 m; flap 1.615 m
 #   at 0.04 m, 1.619 m at 0.02 m), an error of the kernel width that does not fall
 #   with the spacing (cases/wave_flume_2d.yaml: the sloshing check).
+#   Artificial viscosity off (numerics.artificial_viscosity 0): the default alpha = 0.01
+#   acts as a viscosity nu = alpha h c / (2 (d + 2)) = 2.0e-3 m^2/s here, which damps a
+#   wave as exp(-2 nu k^2 t) (less, as it acts on approaching pairs only), up to a tenth
+#   of its height by the gauges. With it the piston's incident height read -18.6 % at
+#   0.05 m and -13.8 % at 0.025 m, without it -14.1 % and -7.2 %; the flap's -34.9 % at
+#   0.04 m and -16.7 % at 0.02 m, without it -24.6 % and -9.4 %. Density diffusion keeps
+#   the flow smooth without it (with both off the wave is lost in noise).
 # Resolution: spacing 0.04 m (10 particles in the depth) in the default suite; 0.02 m
 #   in scripts/validate.py (tests/validation/wave_bench.py).
 name: flap_flume
@@ -58,6 +65,8 @@ damping_zones:
   - name: beach
     region: {type: box, min: [4.0, -0.1], max: [5.76, 0.8]}
     direction: [1.0, 0.0]
+numerics:
+  artificial_viscosity: 0.0    # see the header
 time:
   end: 14.6
 output:

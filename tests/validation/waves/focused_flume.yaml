@@ -16,17 +16,19 @@
 #   and its neighbours); checks: the time of the largest crest at x_f within T_p / 10 of
 #   t_f, the largest crest over the gauges at x_f, its height within 15 % of A; the
 #   trough beside it reported (second-order bound waves raise crests and troughs).
-# Scheme: as piston_flume.yaml: sound_speed 20 m/s and smoothing_ratio 2.0.
+# Scheme: as piston_flume.yaml: sound_speed 20 m/s, smoothing_ratio 2.0 and artificial
+#   viscosity off (with it the crest at x_f read -31.4 % at 0.05 m and -14.7 % at
+#   0.025 m; without, -23.8 % and -7.3 %).
 # Resolution: spacing 0.05 m (10 particles in the depth, A = 1 dx) in the default suite
-#   (22 s at 1 thread); 0.025 m in scripts/validate.py (153 s).
-# Measured: the crest's time passes at both (9.966 s at 0.05 m, 9.959 s at 0.025 m: the
-#   group focuses on time; at every gauge the largest crest comes 0.001-0.09 s before
-#   linear theory's, more so downstream). At 0.05 m numerical dissipation (A = 1 dx) lowers the crests faster than
-#   the group focuses: 0.0368, 0.0359, 0.0343, 0.0324, 0.0304 m, the largest at g0, and
-#   0.0343 m at x_f is 31 % low (trough -0.0247 m); at 0.025 m they are 0.0402, 0.0424,
-#   0.0426, 0.0413, 0.0389 m, the largest at x_f, 14.7 % low (trough -0.0309 m). The
-#   crests stand 1.39 (0.05 m) and 1.38 (0.025 m) times the trough's depth, linear
-#   theory's 1.26: second-order bound waves.
+#   (22 s at 1 thread); 0.025 m in scripts/validate.py (about 5 minutes).
+# Measured: the crest's time passes at both (9.970 s at 0.05 m, 9.960 s at 0.025 m: the
+#   group focuses on time). At 0.05 m numerical dissipation (A = 1 dx) lowers the crests
+#   faster than the group focuses: 0.0402, 0.0397, 0.0381, 0.0360, 0.0340 m at 4-6 m,
+#   the largest at g0, and 0.0381 m at x_f is 23.8 % low (trough -0.0280 m); at 0.025 m
+#   they are 0.0425, 0.0457, 0.0464, 0.0449, 0.0423 m, the largest at x_f, 7.3 % low
+#   (trough -0.0330 m; linear theory 0.0420, 0.0474, 0.05, 0.0474, 0.0420 m, trough
+#   -0.0398 m). The crests stand 1.36 (0.05 m) and 1.40 (0.025 m) times the trough's
+#   depth, linear theory's 1.26: second-order bound waves.
 name: focused_flume
 description: A focused wave group from an irregular piston paddle
 dimensions: 2
@@ -69,6 +71,8 @@ damping_zones:
   - name: beach
     region: {type: box, min: [7.0, -0.1], max: [10.0, 1.0]}
     direction: [1.0, 0.0]
+numerics:
+  artificial_viscosity: 0.0    # see the header
 time:
   end: 11.5
 output:

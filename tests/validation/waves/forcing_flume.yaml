@@ -8,7 +8,9 @@
 #   as still water.
 # Measured over the last 3 periods, as for the paddles (tests/validation/wave_bench.py):
 #   the incident height, the wavelength and the reflection coefficient.
-# Scheme: as piston_flume.yaml (sound_speed 20 m/s, smoothing_ratio 2.0).
+# Scheme: as piston_flume.yaml (sound_speed 20 m/s, smoothing_ratio 2.0, artificial
+#   viscosity off: with it the incident height read -15.1 % at 0.05 m, without -9.0 %;
+#   -4.7 % at 0.025 m, where the wavelength is 1.2 % long and the reflection 0.010).
 name: forcing_flume
 description: Regular waves from a forcing zone in a periodic flume
 dimensions: 2
@@ -49,6 +51,8 @@ damping_zones:
   - name: beach
     region: {type: box, min: [7.8, -0.1], max: [11.3, 1.0]}
     direction: [1.0, 0.0]
+numerics:
+  artificial_viscosity: 0.0    # see the header
 time:
   end: 14.0
 output:

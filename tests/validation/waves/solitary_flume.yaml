@@ -14,15 +14,14 @@
 #   height at each gauge (a quadratic through the samples above 90 % of the peak); the
 #   celerity from a linear fit of arrival time against x (within 3 % of c), the crest
 #   height at g0 (within 10 % of H).
-# Scheme: as piston_flume.yaml: sound_speed 20 m/s (8 sqrt(g (h + H))) and
-#   smoothing_ratio 2.0.
+# Scheme: as piston_flume.yaml: sound_speed 20 m/s (8 sqrt(g (h + H))), smoothing_ratio
+#   2.0 and artificial viscosity off.
 # Resolution: spacing 0.05 m (10 particles in the depth, H = 2 dx) in the default suite
 #   (15 s at 1 thread); 0.025 m in scripts/validate.py (98 s).
-# Measured at 0.05 m: c = 2.411 m/s, 0.62 % below sqrt(g (h + H)); crests 0.1030,
-#   0.1014, 0.0997, 0.0979 m at 2, 4, 6, 8 m (3.0 % high at g0); arrivals within
-#   0.014 s of first-order theory (crest at S / 2 at T_0, then at c). At 0.025 m:
-#   c = 2.412 m/s (0.58 % low); crests 0.1011, 0.1000, 0.0989, 0.0976 m (1.1 % high
-#   at g0). The celerity passes at both; the crest height too.
+# Measured at 0.05 m: c = 2.423 m/s, 0.13 % below sqrt(g (h + H)); crests 0.1030,
+#   0.1024, 0.1018, 0.1011 m at 2, 4, 6, 8 m (3.0 % high at g0). At 0.025 m: c = 2.423
+#   m/s (0.11 % low); crests 0.1009, 0.1006, 0.1003, 0.0999 m (0.9 % high at g0). The
+#   celerity passes at both; the crest height too.
 name: solitary_flume
 description: One solitary wave from Goring's piston paddle
 dimensions: 2
@@ -55,6 +54,8 @@ bodies:
     shape: {type: box, min: [-0.3, 0.0], max: [0.0, 0.8]}
     fluid_side: outside
     motion: {type: wave_paddle, kind: solitary, height: 0.1, depth: 0.5}
+numerics:
+  artificial_viscosity: 0.0    # see the header
 time:
   end: 6.5
 output:

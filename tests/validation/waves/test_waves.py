@@ -4,16 +4,19 @@ H = 0.1 m) and a flap (h = 0.4 m, T = 1.0 s, H = 0.05 m) in flumes with a dampin
 at the far end, and a forcing zone (the force attractor) making the piston's wave in a
 periodic flume, 10 particles in the depth here (20 in the slow tests and
 scripts/validate.py). The wavelength (within 3 % of linear dispersion) and the beach's
-reflection coefficient (below 0.1, Goda & Suzuki) pass at both resolutions. The incident
-height 2 to 2.5 wavelengths from the paddle does not reach the 10 % of the issue at
-either: the paddle makes the target height (0.093 m one wavelength from the piston at
-0.025 m, cases/wave_flume_2d.yaml), but the scheme's numerical dissipation takes about
-6 % of it per wavelength at H = 4 dx and twice that at H = 2 dx. At 40 particles in the
-depth (H = 8 dx, 23 minutes to t = 12.5 s) the piston's incident height is 0.090 m, 9.8 %
-low, and its wavelength 0.34 % long. Goring's solitary wave (H/h = 0.2) keeps its
-celerity within 3 % of sqrt(g (h + H)) and its crest within 10 % of H at both
-resolutions; a focused group (A = 0.05 m) peaks on time at both, at x_f and within
-15 % of A only at 0.025 m. The xfail reasons give the numbers."""
+reflection coefficient (below 0.1, Goda & Suzuki) pass at both resolutions. The flumes
+run with the artificial viscosity off (the piston's header: at the default alpha = 0.01
+it takes up to a tenth of the height by the gauges). The incident height 2 to 2.5
+wavelengths from the paddle is then within the issue's 10 % at 20 particles in the
+depth (piston -7.2 %, flap -9.4 %; tests/validation/wave_bench.py in
+scripts/validate.py and the slow tests) and for the forcing zone at 10 (-9.0 %), but
+not for the paddles at 10 (piston -14.1 % at H = 2 dx, flap -24.6 % at H = 1.25 dx):
+the paddle makes the target height (cases/wave_flume_2d.yaml), and the scheme's
+remaining numerical dissipation takes more of it the fewer particles carry the wave.
+Goring's solitary wave (H/h = 0.2) keeps its celerity within 3 % of sqrt(g (h + H))
+and its crest within 10 % of H at both resolutions; a focused group (A = 0.05 m) peaks
+on time at both, at x_f and within 15 % of A only at 0.025 m. The xfail reasons give
+the numbers."""
 
 import pytest
 from validation_bench import assert_checks
@@ -52,7 +55,7 @@ def test_piston_reflection_coefficient(piston):
 
 @pytest.mark.xfail(
     strict=True,
-    reason="measured at dx = 0.05 m (H = 2 dx): H_I = 0.0776 m, 22.4 % low (0.0862 m, 13.8 % "
+    reason="measured at dx = 0.05 m (H = 2 dx): H_I = 0.0859 m, 14.1 % low (0.0928 m, 7.2 % "
     "low at 0.025 m): numerical dissipation between the paddle and the gauges",
 )
 def test_piston_height(piston):
@@ -65,8 +68,8 @@ def test_flap_wavelength(flap):
 
 @pytest.mark.xfail(
     strict=True,
-    reason="measured at dx = 0.04 m (H = 1.25 dx): H_I = 0.0318 m, 36.5 % low (0.0416 m, "
-    "16.7 % low at 0.02 m): numerical dissipation between the paddle and the gauges",
+    reason="measured at dx = 0.04 m (H = 1.25 dx): H_I = 0.0377 m, 24.6 % low (0.0453 m, "
+    "9.4 % low at 0.02 m): numerical dissipation between the paddle and the gauges",
 )
 def test_flap_height(flap):
     assert_checks(flap, startswith="incident")
@@ -74,17 +77,20 @@ def test_flap_height(flap):
 
 @pytest.mark.slow
 def test_piston_fine():
+    """At dx = 0.025 m (H = 4 dx): the incident height 7.2 % low, the wavelength 0.96 %
+    long, reflection 0.009."""
     res = run_piston(0.025)
     print(res.summary())
-    assert_checks(res, startswith="wavelength")
-    assert_checks(res, startswith="reflection")
+    assert_checks(res)
 
 
 @pytest.mark.slow
 def test_flap_fine():
+    """At dx = 0.02 m (H = 2.5 dx): the incident height 9.4 % low, the wavelength 0.77 %
+    long."""
     res = run_flap(0.02)
     print(res.summary())
-    assert_checks(res, startswith="wavelength")
+    assert_checks(res)
 
 
 def test_forcing_zone_wavelength(forcing):
@@ -95,11 +101,6 @@ def test_forcing_zone_leaves_no_reflection(forcing):
     assert_checks(forcing, startswith="reflection")
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="measured at dx = 0.05 m (H = 2 dx): H_I = 0.0849 m, 15.1 % low (the piston's "
-    "22.4 % at the same spacing): numerical dissipation between the zone and the gauges",
-)
 def test_forcing_zone_height(forcing):
     assert_checks(forcing, startswith="incident")
 
@@ -134,7 +135,7 @@ def test_focused_crest_time(focused):
 @pytest.mark.xfail(
     strict=True,
     reason="measured at dx = 0.05 m (A = 1 dx): the largest crest is at g0, 1 m before x_f "
-    "(crests 0.0368, 0.0359, 0.0343, 0.0324, 0.0304 m at 4-6 m; linear 0.0420, 0.0474, "
+    "(crests 0.0402, 0.0397, 0.0381, 0.0360, 0.0340 m at 4-6 m; linear 0.0420, 0.0474, "
     "0.05, 0.0474, 0.0420 m): numerical dissipation lowers them faster than the group "
     "focuses",
 )
@@ -144,8 +145,8 @@ def test_focused_place(focused):
 
 @pytest.mark.xfail(
     strict=True,
-    reason="measured at dx = 0.05 m (A = 1 dx): crest 0.0343 m at x_f, 31.4 % low, trough "
-    "-0.0247 m (linear -0.0398 m): numerical dissipation between the paddle and the focus",
+    reason="measured at dx = 0.05 m (A = 1 dx): crest 0.0381 m at x_f, 23.8 % low, trough "
+    "-0.0280 m (linear -0.0398 m): numerical dissipation between the paddle and the focus",
 )
 def test_focused_crest_height(focused):
     assert_checks(focused, startswith="crest height")
@@ -153,8 +154,8 @@ def test_focused_crest_height(focused):
 
 @pytest.mark.slow
 def test_focused_fine():
-    """At dx = 0.025 m (A = 2 dx, 153 s at 1 thread) the largest crest is at x_f, at
-    9.959 s, and 0.0426 m (14.7 % low)."""
+    """At dx = 0.025 m (A = 2 dx, about 5 minutes at 1 thread) the largest crest is at
+    x_f, at 9.960 s, and 0.0464 m (7.3 % low)."""
     res = run_focused(0.025)
     print(res.summary())
     assert_checks(res)
@@ -162,8 +163,8 @@ def test_focused_fine():
 
 @pytest.mark.slow
 def test_solitary_fine():
-    """At dx = 0.025 m (H = 4 dx, 98 s at 1 thread): c 0.58 % below sqrt(g (h + H)),
-    the crest 1.1 % high at the first gauge."""
+    """At dx = 0.025 m (H = 4 dx, about 4 minutes at 1 thread): c 0.11 % below
+    sqrt(g (h + H)), the crest 0.9 % high at the first gauge."""
     res = run_solitary(0.025)
     print(res.summary())
     assert_checks(res)
