@@ -11,20 +11,25 @@
 #   beach from x = 7.5 m to the end wall (1.2 L: v <- v max(0, 1 - dt beta s^2),
 #   beta = 10 1/s, s rising from 0 to 1 across it; physics/damping.py).
 # Size: 8,720 fluid and 2,384 wall particles at spacing 0.025 m (20 in the depth).
-# Expected runtime: about 5 minutes on one core (30,800 steps to t = 19 s).
-# Scheme: the defaults, with the material's sound_speed 20 m/s (9 sqrt(g h)) and
-#   particles.smoothing_ratio 2.0: at the default 1.3 the waves run 6.5-8 % long
-#   (L = 3.01-3.06 m at 0.05 m and 0.025 m, not converging) and a sloshing tank of the
-#   same k rings at T = 1.416 s instead of 1.5 s at 0.025 m and 0.0125 m alike; at 2.0
-#   the wavelength is within 1.1 % and the sloshing period within 3 %.
+# Expected runtime: about 3 minutes on two cores (30,858 steps to t = 19 s).
+# Scheme: the defaults, with the material's sound_speed 20 m/s (9 sqrt(g h)),
+#   particles.smoothing_ratio 2.0 and the artificial viscosity off. At the default
+#   smoothing ratio 1.3 the waves run 6.5-8 % long (L = 3.01-3.06 m at 0.05 m and
+#   0.025 m, not converging) and a sloshing tank of the same k rings at T = 1.416 s
+#   instead of 1.5 s at 0.025 m and 0.0125 m alike; at 2.0 the wavelength is within
+#   1.1 % and the sloshing period within 3 %. The default artificial viscosity (0.01)
+#   damps the waves as a viscosity alpha h c / (2 (d + 2)) = 2.5e-3 m^2/s: with it the
+#   incident height read 13.8 % low, without it 7.2 % (the validation's header); the
+#   price is particle-scale noise in the velocity (the gallery's speckle).
 # Look at: probes/g_1L.csv, g_2L.csv, g_2_25L.csv, g_2_5L.csv (1, 2, 2.25 and 2.5 L from
 #   the paddle), steady from t = 8 s, and g_beach.csv inside the beach; the frames for
 #   the wave train and the still water on the beach.
-# Measured (first harmonic over the last 3 periods): H = 0.093 m at 1 L, 0.087 m at 2 L
-#   (target 0.1: the paddle makes the height, numerical dissipation takes about 6 % per
-#   wavelength at this spacing); tests/validation/wave_bench.py on this flume: incident
-#   height 0.0862 m at 2-2.5 L (-13.8 %), wavelength 2.858 m (+1.1 %), reflection
-#   coefficient (Goda & Suzuki 1976) 0.011.
+# Measured (first harmonic over the last 3 periods): H = 0.096 m at 1 L, 0.093 m at 2 L
+#   and 2.5 L (target 0.1: the paddle makes the height, numerical dissipation takes
+#   about 2 % per wavelength at this spacing; 0.093 and 0.087 m with the artificial
+#   viscosity on); tests/validation/wave_bench.py on this flume: incident height
+#   0.0928 m at 2-2.5 L (-7.2 %), wavelength 2.854 m (+0.96 %), reflection coefficient
+#   (Goda & Suzuki 1976) 0.009.
 name: wave_flume_2d
 description: Regular waves from a piston paddle, absorbed by a damping zone (issue 15)
 dimensions: 2
@@ -74,6 +79,9 @@ damping_zones:
     region: {type: box, min: [7.5, -0.1], max: [10.9, 1.0]}
     direction: [1.0, 0.0]                 # into the zone: the damping rises along it
     strength: 10.0                        # beta at the far end [1/s] (the default)
+
+numerics:
+  artificial_viscosity: 0.0    # see the header: it damps the waves
 
 time:
   end: 19.0
