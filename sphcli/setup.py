@@ -770,6 +770,8 @@ def build_state(case: Case, config: SolverConfig) -> SimulationState:
         _initial_colour(case, [ps for name, ps in sets.items() if name != "wall"])
     if any(b.initial.hydrostatic for b in case.bodies if b.role == "fluid"):
         _hydrostatic_walls(config, fluid, wall)
+    # the density the wall particles' continuity integrates starts at their density
+    wall["rho_continuity"][:] = wall["rho"]
     if config.heat is not None:
         initial_wall_heat(case, config, wall)
         initial_fluid_heat(case, config, fluid)

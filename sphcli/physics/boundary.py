@@ -34,15 +34,18 @@ fall far below rho0 and suck fluid through the wall with its negative pressure (
 rho = 150 kg/m^3 and fluid breaking out of an inlet channel at t = 0.5 s).
 
 ``mdbc`` (modified dynamic boundary, English et al., Comput. Part. Mech. 9 (2022) 1):
-wall particles push back through the pressure term as dynamic particles do, but their
-density is not integrated: each rate evaluation takes it from the fluid at the wall
-particle's ghost node x_g = x_k + 2 d_k n_k, mirrored through the wall surface, by a
-first-order corrected interpolation continued back to x_k (``mdbc_wall_density``).
+wall particles push back through the pressure term as dynamic particles do, but each
+rate evaluation takes their density from the fluid at the wall particle's ghost node
+x_g = x_k + 2 d_k n_k, mirrored through the wall surface, by a first-order corrected
+interpolation continued back to x_k (``mdbc_wall_density``). Where the ghost node has
+no fluid around it (a splash, fluid arriving at a corner) the particle uses the
+density its continuity integrates, ``rho_continuity``, as a dynamic particle does
+(every pressured wall particle integrates it; ``rho`` is the density the rates use).
 The wall's pressure is then the fluid's own, extrapolated: fluid rests on the wall
 with its lattice's half-spacing offset instead of the gap of about a spacing that a
 dynamic wall's density rise holds open where fluid arrives (measured, the inlet
-channel of tests/validation/inlet_channel: 446 particles of the filled 450 at
-1.003 m/s and a wall gap of 0.03 dx, against 314 particles at 1.46 m/s and 1.9 dx on
+channel of tests/validation/inlet_channel: 451 particles of the filled 450 at
+0.985 m/s and a wall gap of 0.003 dx, against 314 particles at 1.46 m/s and 1.9 dx on
 dynamic particles). The density is floored at rho0 as for dynamic particles. A
 two-sided particle of a thin wall has fluid on both sides and one ghost node cannot
 serve both: those particles are dynamic (setup.build_walls).
@@ -213,8 +216,9 @@ def floor_wall_density(rho, material, rho0):
 
 @njit(parallel=True, fastmath=True, cache=True)
 def wall_continuity(axes, wall, fluid, cells, grid, kern, drho_w):
-    """Dynamic wall particles: d rho_k / dt = sum_f m_f (v_k - v_f) . grad_k W_kf
-    (0 for the others, whose density is not integrated).
+    """Dynamic and mDBC wall particles: d rho_k / dt = sum_f m_f (v_k - v_f) . grad_k W_kf
+    (0 for wall-force particles, which carry no density; mDBC particles keep the
+    integrated density only where their ghost node has no fluid, ``mdbc_wall_density``).
 
     ``wall`` = (x, v, method) of the walls, ``fluid`` = (x, v, mass), ``cells`` = (cell_of of
     the walls, cell_start and cell_order of the fluid); ``grid``, ``kern`` as in
@@ -233,7 +237,7 @@ def wall_continuity(axes, wall, fluid, cells, grid, kern, drho_w):
         k = spread_index(turn, rows)
         if k >= n:
             continue
-        if method[k] != DYNAMIC_PARTICLES:
+        if method[k] == WALL_FORCE:
             drho_w[k] = 0.0
             continue
         cx, cy, cz = cell_coords(cell_of_w[k], ncell)
@@ -347,7 +351,7 @@ def _gather_moments(point, cell, three, fluid, cells, grid, kern, a, b):
 
 
 @njit(parallel=True, fastmath=True, cache=True)
-def mdbc_wall_density(axes, ghost, wall, fluid, cells, grid, kern, limits, scratch, rho_w):
+def mdbc_wall_density(axes, ghost, fluid, cells, grid, kern, limits, scratch, rho_w):
     """mDBC walls: the density of each wall particle k extrapolated from its ghost node.
 
     The ghost node x_g = x_k + 2 d_k n_k is the wall particle mirrored through the
@@ -363,22 +367,23 @@ def mdbc_wall_density(axes, ghost, wall, fluid, cells, grid, kern, limits, scrat
     (at a free surface, at a corner). The wall particle takes the value continued
     along the normal, rho_k = rho_g + (x_k - x_g) . grad rho. Where the moment matrix
     is singular (MDBC_MIN_DETERMINANT) the ghost node takes the Shepard density
-    sum m W / sum V W. Where no fluid is near the ghost (MDBC_MIN_KERNEL_SUM) but
-    some is near the wall particle itself (its normal points away from that fluid:
-    a face that rests on another wall, as a paddle's bottom on a floor, whose corner
-    particles face the floor), the particle takes the Shepard density at x_k; with no
-    fluid near either, it takes the rest density of its material.
+    sum m W / sum V W. Where no fluid is near the ghost (MDBC_MIN_KERNEL_SUM: a splash
+    of a few particles, fluid arriving at a corner, a face resting on another wall
+    such as a paddle's bottom on a floor) the particle keeps the density its continuity
+    integrates (``wall_continuity``), as a dynamic particle does: it rises as fluid
+    arrives and pushes it back. (Taking the Shepard density at x_k there instead, a
+    lone particle's own, left the wall without pressure: water thrown at 5 m/s into
+    the corner of an STL cube, tests/validation/no_leak, had 30 of 512 particles
+    outside the cube by t = 0.08 s.)
 
-    ``ghost`` = (x_g, its cell_of, x_k - x_g, wall index k, rest density) per ghost
-    node; ``wall`` =
-    (x, cell_of) of the walls; ``fluid`` = (x, mass, rho); ``cells`` = (cell_start,
-    cell_order) of the fluid; ``limits`` = (MDBC_MIN_KERNEL_SUM, MDBC_MIN_DETERMINANT);
-    ``scratch`` = (n_ghost, dim + 1, dim + 2) work array of the moment systems (one
-    per ghost node, so the parallel loop allocates nothing).
+    ``ghost`` = (x_g, its cell_of, x_k - x_g, wall index k) per ghost node; ``fluid`` =
+    (x, mass, rho); ``cells`` = (cell_start, cell_order) of the fluid; ``limits`` =
+    (MDBC_MIN_KERNEL_SUM, MDBC_MIN_DETERMINANT); ``scratch`` = (n_ghost, dim + 1,
+    dim + 2) work array of the moment systems (one per ghost node, so the parallel loop
+    allocates nothing).
     """
     min_sum, min_det = limits
-    xg, cell_of_g, arm, target, rest = ghost
-    xw, cell_of_w = wall
+    xg, cell_of_g, arm, target = ghost
     three = len(axes) == 3
     n = 4 if three else 3
     rows, slots = spread_slots(xg.shape[0])
@@ -393,12 +398,6 @@ def mdbc_wall_density(axes, ghost, wall, fluid, cells, grid, kern, limits, scrat
         _gather_moments(xg[g], cell_of_g[g], three, fluid, cells, grid, kern, a, b)
         if a[0, 0] >= min_sum:
             rho_w[target[g]] = _first_order_density(a, b, n, arm[g], min_det)
-            continue
-        k = target[g]
-        a[:, :] = 0.0
-        b[:] = 0.0
-        _gather_moments(xw[k], cell_of_w[k], three, fluid, cells, grid, kern, a, b)
-        rho_w[k] = b[0] / a[0, 0] if a[0, 0] >= min_sum else rest[g]
 
 
 @njit(parallel=True, fastmath=True, cache=True)
@@ -691,6 +690,7 @@ WALL_FIELDS = (
     FieldSpec("normal0", vector=True),
     FieldSpec("depth", unit="m"),
     FieldSpec("back", unit="m"),
+    FieldSpec("rho_continuity", unit="kg/m^3", rate="drho"),
     FieldSpec("drho", unit="kg/m^3/s"),
     FieldSpec("p_over_rho2", unit="Pa m^6/kg^2"),
     FieldSpec("slip", dtype=np.int64),
@@ -709,12 +709,18 @@ class WallModule(PhysicsModule):
 
     def __init__(self, config, wall):
         # wall particles never change method, so which methods are present is fixed
-        #: whether any wall particle integrates its density (dynamic particles)
-        self.dynamic = bool(np.any(wall["method"] == DYNAMIC_PARTICLES))
         #: the mDBC wall particles, whose density comes from their ghost nodes
         self.mdbc = np.flatnonzero(wall["method"] == MDBC)
-        #: whether any wall particle carries a pressure (dynamic particles or mDBC)
-        self.pressured = self.dynamic or len(self.mdbc) > 0
+        #: per wall particle, whether its density is the one its continuity integrates
+        #: (``rho_continuity``) at every moment: the dynamic particles
+        self.dynamic = wall["method"] == DYNAMIC_PARTICLES
+        #: whether any wall particle carries a pressure and integrates its density
+        #: (dynamic particles; mDBC ones use it where their ghost node has no fluid)
+        self.pressured = bool(np.any(wall["method"] != WALL_FORCE))
+        if "rho_continuity" not in wall.arrays:
+            # a checkpoint written before the field: the density was the integrated one
+            wall.add_field(FieldSpec("rho_continuity", unit="kg/m^3", rate="drho"))
+            wall["rho_continuity"][:] = wall["rho"]
         #: the ghost nodes' tuple of ``mdbc_wall_density`` (kept while walls stay put)
         self.ghosts = None
         #: the work array of ``mdbc_wall_density``'s moment systems
@@ -724,16 +730,18 @@ class WallModule(PhysicsModule):
         return {"wall": WALL_FIELDS, "fluid": (FieldSpec("wall_weight"),)}
 
     def integrated(self):
-        return (("wall", "rho", "drho"),) if self.dynamic else ()
+        return (("wall", "rho_continuity", "drho"),) if self.pressured else ()
 
     def prepare(self, sim, time):
         if not self.pressured:
             return
         wall = sim.state.wall
         mats = sim.config.materials
+        floor_wall_density(wall["rho_continuity"], wall["material"], mats.rho0)
+        wall["rho"][:] = wall["rho_continuity"]
         if len(self.mdbc):
             self.ghost_density(sim)
-        floor_wall_density(wall["rho"], wall["material"], mats.rho0)
+            floor_wall_density(wall["rho"], wall["material"], mats.rho0)
         tait_pressure(
             wall["rho"],
             wall["material"],
@@ -748,7 +756,7 @@ class WallModule(PhysicsModule):
     def rates(self, sim, time):
         fluid = sim.state.fluid
         wall = sim.state.wall
-        if self.dynamic:
+        if self.pressured:
             wall_continuity(
                 sim.axes,
                 (wall["x"], wall["v"], wall["method"]),
@@ -773,7 +781,8 @@ class WallModule(PhysicsModule):
 
     def ghost_density(self, sim) -> None:
         """The mDBC wall particles' density from their ghost nodes at the current
-        positions (``mdbc_wall_density``), the rest density where no fluid is near."""
+        positions (``mdbc_wall_density``); where a ghost node has no fluid near, the
+        particle keeps the density in ``rho`` (prepare: the integrated one)."""
         wall = sim.state.wall
         fluid = sim.state.fluid
         if self.ghosts is None or sim.walls_moving:
@@ -783,15 +792,13 @@ class WallModule(PhysicsModule):
             wrap_periodic(ghosts, sim.grid.lo, sim.grid.period)
             cells = CellList(sim.grid)
             cells.update(ghosts)
-            rest = sim.config.materials.rho0[wall["material"][k]]
             # fixed walls: the ghost nodes never move, so they are placed and binned once
-            self.ghosts = (ghosts, cells.cell_of, arm, k, rest)
+            self.ghosts = (ghosts, cells.cell_of, arm, k)
         if self.scratch is None:
             self.scratch = np.empty((len(self.mdbc), sim.config.dim + 1, sim.config.dim + 2))
         mdbc_wall_density(
             sim.axes,
             self.ghosts,
-            (wall["x"], sim.wall_cells.cell_of),
             (fluid["x"], fluid["mass"], fluid["rho"]),
             (sim.fluid_cells.cell_start, sim.fluid_cells.cell_order),
             sim.grid_tuple,
@@ -802,11 +809,14 @@ class WallModule(PhysicsModule):
         )
 
     def finish(self, sim):
-        if self.dynamic:
+        if self.pressured:
             # the integrated wall density too, not only the midpoint one of prepare:
             # else it drifts below rho0 unseen and the wall goes soft (module docstring)
             wall = sim.state.wall
-            floor_wall_density(wall["rho"], wall["material"], sim.config.materials.rho0)
+            floor_wall_density(wall["rho_continuity"], wall["material"], sim.config.materials.rho0)
+            # dynamic particles show (and body probes use) the step's end density;
+            # mDBC particles keep the one of their ghost nodes
+            np.copyto(wall["rho"], wall["rho_continuity"], where=self.dynamic)
 
     def _wall_tuple(self, wall, p_over_rho2_w):
         return (

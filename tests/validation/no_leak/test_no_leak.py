@@ -4,11 +4,14 @@ STL container stays inside it. The container is a 0.2 m cube written as a binary
 distance (generalised winding number), three layers behind the surface. A 0.08 m cube
 of water is thrown diagonally at a corner at 5 m/s (no gravity) and slams into three
 walls and the corner; every fluid particle must stay inside the mesh surface for the
-whole run. The second half, a 30 m/s jet against a one-spacing-thick wall, is
-test_thin_wall_jet.py."""
+whole run, on dynamic-particle walls and on mDBC walls (whose particles keep their
+integrated density where their ghost nodes have no fluid: the splash at the corner;
+physics/boundary.py ``mdbc_wall_density``). The second half, a 30 m/s jet against a
+one-spacing-thick wall, is test_thin_wall_jet.py."""
 
 import meshio
 import numpy as np
+import pytest
 
 from sphcli.case import case_from_dict
 from sphcli.geometry.shapes import build_shape
@@ -40,7 +43,8 @@ def write_cube_stl(path):
     return path
 
 
-def test_water_thrown_in_a_closed_stl_container_stays_inside(tmp_path):
+@pytest.mark.parametrize("method", ["dynamic_particles", "mdbc"])
+def test_water_thrown_in_a_closed_stl_container_stays_inside(tmp_path, method):
     stl = write_cube_stl(tmp_path / "container.stl")
     speed = 5.0 / np.sqrt(3.0)
     data = {
@@ -63,7 +67,7 @@ def test_water_thrown_in_a_closed_stl_container_stays_inside(tmp_path):
         ],
         "time": {"end": 0.08},
         "output": {"interval": 0.01},
-        "numerics": {"artificial_viscosity": 0.1},
+        "numerics": {"artificial_viscosity": 0.1, "boundary": method},
     }
     case = case_from_dict(data, base_dir=tmp_path)
     sim = build_simulation(case)
