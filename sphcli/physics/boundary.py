@@ -682,6 +682,8 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
             force[k, 2] = fz
 
 
+#: the density a wall particle's continuity integrates (its rate is ``drho``)
+RHO_CONTINUITY = FieldSpec("rho_continuity", unit="kg/m^3", rate="drho")
 #: fields of the wall set (x0: reference position for prescribed motion; back: depth
 #: behind the far surface of a thin wall, 0 for one-sided particles)
 WALL_FIELDS = (
@@ -690,7 +692,7 @@ WALL_FIELDS = (
     FieldSpec("normal0", vector=True),
     FieldSpec("depth", unit="m"),
     FieldSpec("back", unit="m"),
-    FieldSpec("rho_continuity", unit="kg/m^3", rate="drho"),
+    RHO_CONTINUITY,
     FieldSpec("drho", unit="kg/m^3/s"),
     FieldSpec("p_over_rho2", unit="Pa m^6/kg^2"),
     FieldSpec("slip", dtype=np.int64),
@@ -719,7 +721,7 @@ class WallModule(PhysicsModule):
         self.pressured = bool(np.any(wall["method"] != WALL_FORCE))
         if "rho_continuity" not in wall.arrays:
             # a checkpoint written before the field: the density was the integrated one
-            wall.add_field(FieldSpec("rho_continuity", unit="kg/m^3", rate="drho"))
+            wall.add_field(RHO_CONTINUITY)
             wall["rho_continuity"][:] = wall["rho"]
         #: the ghost nodes' tuple of ``mdbc_wall_density`` (kept while walls stay put)
         self.ghosts = None
