@@ -119,10 +119,10 @@ BENCHMARKS = {
         lambda: [
             rheo.run_power_law(0.5, 20),
             rheo.run_power_law(0.5, 40),
+            rheo.run_power_law(1.5, 20),
             rheo.run_power_law(1.5, 40),
-            rheo.run_power_law(1.5, 80),
         ],
-        lambda: [rheo.run_power_law(0.5, 20), rheo.run_power_law(1.5, 40)],
+        lambda: [rheo.run_power_law(0.5, 20), rheo.run_power_law(1.5, 20)],
     ),
     "bingham": (lambda: [rheo.run_bingham(20), rheo.run_bingham(40)], lambda: rheo.run_bingham(20)),
     "arrhenius_couette": (

@@ -427,6 +427,7 @@ def build_config(case: Case) -> SolverConfig:
         end=case.time.end,
         gravity_ramp=num.gravity_ramp,
         shifting=num.shifting,
+        morris_viscosity=num.viscous_term == "morris",
         motions=motions,
         inlets=_inlet_sources(case, mats, kernels.support_radius(kind, h)),
         outlets=_outlet_sinks(case, mats),

@@ -1060,9 +1060,20 @@ class Numerics(CaseModel):
         default=0.0,
         description="time over which gravity is ramped in smoothly from zero, for settling [s]",
     )
+    viscous_term: Literal["cleary", "morris"] = Field(
+        default="morris",
+        description="form of the physical viscous term (sphcli/physics/fluid.py): morris,"
+        " Morris et al. (1997) mu F_ab v_ab with F = W'(r) / r, which reads the lattice's"
+        " second moment of grad W (0.974 of its continuum value for Wendland C2 at"
+        " h = 1.3 dx, 0.997 at 1.5 dx) and conserves linear but not angular momentum; or"
+        " cleary, the seed's central term xi mu (v_ab . r_ab) grad W / (r^2 + eta^2),"
+        " which reads the fourth moment (0.81 of its value at 1.3 dx for a shear along a"
+        " lattice axis) and conserves both",
+    )
     viscosity_eta: PositiveFloat = Field(
         default=0.01,
-        description="eta^2 = viscosity_eta h^2 in the denominator of the viscous term [-]",
+        description="eta^2 = viscosity_eta h^2 in the denominators of Cleary's viscous term"
+        " and the artificial viscosity [-]",
     )
     artificial_stress: NonNegativeFloat = Field(
         default=0.3,

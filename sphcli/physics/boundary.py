@@ -171,16 +171,19 @@ def fluid_wall_pair(
     force_d,
     alpha,
     xi,
+    morris,
     h,
 ):
     """The terms of one fluid-wall pair, shared by ``fluid_wall_rates`` and
     ``wall_reaction`` so the fluid's accelerations and the wall's reaction stay equal.
 
-    Returns (C, w psi, rho_k'): the fluid particle a gets -m_k C grad_a W_ak, where C
-    holds the pressure (dynamic particles), artificial viscosity and no-slip viscosity,
-    and a wall-force particle adds w psi(s_ak) n_k to the kernel-weighted mean of the
-    module docstring. rho_k' is the wall density the pair uses (its own for dynamic
-    particles, the fluid's for wall-force ones). ``visc_a`` is 2 mu_a. ``ur`` is
+    Returns (C, w psi, rho_k', M): the fluid particle a gets -m_k C grad_a W_ak
+    + m_k M F_ak (v_a - v_w), where C holds the pressure (dynamic particles), artificial
+    viscosity and Cleary's no-slip viscosity, M Morris' no-slip viscosity when
+    ``morris`` (physics/fluid.py; 0 otherwise), and a wall-force particle adds
+    w psi(s_ak) n_k to the kernel-weighted mean of the module docstring. rho_k' is the
+    wall density the pair uses (its own for dynamic particles, the fluid's for
+    wall-force ones). ``visc_a`` is 2 mu_a. ``ur`` is
     (v_a - v_k) . r_ak and ``ur_normal`` its wall-normal part ((v_a - v_k) . n_k)
     (r_ak . n_k): the artificial viscosity acts on that alone, so that it damps the
     approach to a wall but is no friction along it. On the full ur it held back the
@@ -198,11 +201,15 @@ def fluid_wall_pair(
         wpsi = weighted_wall_force(w, dist, r0, force_d)
     # approaching pairs only, branch-free (see fluid.py)
     coef -= alpha * c_a * h * min(ur_normal, 0.0) * inv * 2.0 / (rho_a + rhok)
+    along = 0.0
     if no_slip:
         # Morris' extrapolated wall velocity: v_a - v_k = beta (v_a - v_w)
         beta = 1.0 + depth_k / max(dist, 0.5 * r0)
-        coef -= xi * visc_a / (rho_a * rhok) * beta * ur * inv
-    return coef, wpsi, rhok
+        if morris:
+            along = visc_a / (rho_a * rhok) * beta
+        else:
+            coef -= xi * visc_a / (rho_a * rhok) * beta * ur * inv
+    return coef, wpsi, rhok, along
 
 
 @njit(parallel=True, cache=True)
@@ -430,7 +437,7 @@ def fluid_wall_rates(
     kernel, h, norm, support = kern
     r0, force_d = wall_consts
     sound_speed, viscosity = mats
-    xi, eta2, alpha = scheme[0], scheme[1], scheme[2]
+    xi, eta2, alpha, morris = scheme[0], scheme[1], scheme[2], scheme[5]
     drho, acc, wall_weight = out
     if shift_out is not None:
         grad_c, kernel_sum = shift_out  # outside prange (physics/pairs.py)
@@ -498,7 +505,7 @@ def fluid_wall_rates(
                     side, depth_k = wall_side(proj, depth[k], back[k])
                     dist = side * proj - depth_k
                     dynamic = method[k] != WALL_FORCE
-                    coef, wpsi, rhok = fluid_wall_pair(
+                    coef, wpsi, rhok, along = fluid_wall_pair(
                         dynamic,
                         slip[k] == 0,
                         p_over_rho2[i],
@@ -517,6 +524,7 @@ def fluid_wall_rates(
                         force_d,
                         alpha,
                         xi,
+                        morris,
                         h,
                     )
                     if dynamic:
@@ -527,9 +535,10 @@ def fluid_wall_rates(
                         fy += side * wpsi * normal[k, 1]
                         fz += side * wpsi * nz
                     g = mk * coef * f
-                    ax -= g * rx
-                    ay -= g * ry
-                    az -= g * rz
+                    mv = mk * along * f
+                    ax += mv * ux - g * rx
+                    ay += mv * uy - g * ry
+                    az += mv * uz - g * rz
                     if shift_out is not None:
                         vk = mk / rhok
                         ks += vk * w
@@ -598,7 +607,7 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
     kernel, h, norm, support = kern
     r0, force_d = wall_consts
     sound_speed, viscosity = mats
-    xi, eta2, alpha = scheme[0], scheme[1], scheme[2]
+    xi, eta2, alpha, morris = scheme[0], scheme[1], scheme[2], scheme[5]
     n = xw.shape[0]
     three = len(axes) == 3
     support2 = support * support
@@ -646,7 +655,7 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
                     ur_normal = (ux * normal[k, 0] + uy * normal[k, 1] + uz * nz) * proj
                     side, depth_k = wall_side(proj, depth[k], back[k])
                     dist = side * proj - depth_k
-                    coef, wpsi, _ = fluid_wall_pair(
+                    coef, wpsi, _, along = fluid_wall_pair(
                         method[k] != WALL_FORCE,
                         slip[k] == 0,
                         p_over_rho2[i],
@@ -665,6 +674,7 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
                         force_d,
                         alpha,
                         xi,
+                        morris,
                         h,
                     )
                     if wpsi != 0.0 and wall_weight[i] > 0.0:
@@ -673,9 +683,10 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
                         fy -= share * normal[k, 1]
                         fz -= share * nz
                     g = mass[i] * mk * coef * f
-                    fx += g * rx
-                    fy += g * ry
-                    fz += g * rz
+                    mv = mass[i] * mk * along * f
+                    fx += g * rx - mv * ux
+                    fy += g * ry - mv * uy
+                    fz += g * rz - mv * uz
         force[k, 0] = fx
         force[k, 1] = fy
         if three:

@@ -30,7 +30,30 @@ xi mu / (rho (d + 2)) laplacian v for a solenoidal field and reproduces
     xi = d + 2        (4 in 2D, 5 in 3D).
 
 (Monaghan 2005 gives the same constant as the 2(d + 2) in nu = alpha h c / (2(d + 2)).)
-The laminar validations (Poiseuille, Couette, Taylor-Green) confirm it.
+The laminar validations confirmed it with the quintic spline at h = 2 dx, where the
+lattice's fourth moment is within 1 % of the continuum's
+(tests/unit/test_fluid_terms.py).
+
+``numerics.viscous_term: morris`` replaces Cleary's term by that of Morris, Fox & Zhu
+(JCP 136 (1997) 214),
+
+    d v_a / dt |visc = sum_b m_b 4 mu_a mu_b / ((mu_a + mu_b) rho_a rho_b) F_ab v_ab,
+    F_ab = (r_ab . grad_a W_ab) / r_ab^2 = W'(r_ab) / r_ab,
+
+whose expansion reads the second moment sum_b V_b s_k s_l F = -delta_kl (the same
+moment as the gradient of a linear field) where Cleary's reads the fourth. On a square
+lattice the second moment is isotropic and within 2.6 % (2D, Wendland C2 at h = 1.3 dx;
+0.3 % at 1.5 dx) of its continuum value, while the fourth is anisotropic: for a shear
+flow along a lattice axis Cleary's term weighs sum x^2 y^2 F / r^2, 0.81 (1.3 dx), 0.886
+(1.5 dx) and 0.959 (2 dx) of its continuum value, and a Poiseuille flow runs that much
+too fast. F is finite at r = 0 for every kernel here, so the term goes without the
+eta^2 of Morris' (r_ab^2 + eta^2): with eta^2 = 0.01 h^2 it weakens the lattice's
+second moment by a further 1.2 % (Wendland C2 at 1.5 dx), which the Poiseuille flow
+showed as +1.2 % at 20 across and +1.4 % at 40 (+0.2 % at both without it). The pair
+force lies along v_ab, not r_ab: linear momentum is conserved pair by pair, angular
+momentum is not (Cleary's central term conserves both). It is the default
+(``numerics.viscous_term``); no-slip walls take it with Morris' extrapolated wall
+velocity (physics/boundary.py).
 
 Pi_ab is Monaghan's artificial viscosity, -alpha c_ab mu_ab / rho_ab with
 mu_ab = h v_ab . r_ab / (r_ab^2 + eta^2) for approaching pairs (Monaghan 1992).
@@ -91,7 +114,8 @@ def fluid_fluid_rates(
     mass, material); ``cells`` = (cell_of, cell_start, cell_order) of the fluid;
     ``grid`` = (ncell, period); ``kern`` = (kernel, h, norm, support); ``mats`` =
     (rho0, c_s, pair viscosity 4 mu_a mu_b / (mu_a + mu_b)) per material (pair);
-    ``scheme`` = (xi, eta^2, alpha, delta, spacing); ``out`` = (drho, acc).
+    ``scheme`` = (xi, eta^2, alpha, delta, spacing, Morris viscosity: Morris' term in
+    place of Cleary's); ``out`` = (drho, acc).
 
     Optional parts, each None when off (numba then compiles the pass without them, so
     a physics that is off costs nothing; physics/pairs.py):
@@ -114,7 +138,7 @@ def fluid_fluid_rates(
     ncell, period, offsets = grid
     kernel, h, norm, support = kern
     rho0, sound_speed, visc_pair = mats
-    xi, eta2, alpha, delta, spacing = scheme
+    xi, eta2, alpha, delta, spacing, morris = scheme
     drho, acc = out
     if shift_out is not None:
         # unpacked here, not inside prange: arrays unpacked from a tuple inside the
@@ -260,7 +284,14 @@ def fluid_fluid_rates(
                             mu2 = 4.0 * mui * mu[j] / max(mui + mu[j], 1e-300)
                         else:
                             mu2 = visc_pair[mi, material[j]]
-                        coef -= xi * mu2 / (rhoi * rhoj) * ur * inv
+                        if morris:
+                            # Morris et al. (1997), along v_ab (module docstring)
+                            mv = mj * mu2 / (rhoi * rhoj) * f
+                            ax += mv * ux
+                            ay += mv * uy
+                            az += mv * uz
+                        else:
+                            coef -= xi * mu2 / (rhoi * rhoj) * ur * inv
                     g = mj * coef * f
                     ax -= g * rx
                     ay -= g * ry

@@ -14,7 +14,7 @@ class MaterialTable:
     """Per-material constants, indexed by the particle's ``material`` id.
 
     ``visc_pair[a, b]`` is the harmonic-mean pair viscosity 4 mu_a mu_b / (mu_a + mu_b)
-    [Pa s] of Cleary's viscous term, computed once here.
+    [Pa s] of the viscous term (the seed's harmonic mean), computed once here.
     """
 
     names: list[str]
@@ -99,6 +99,8 @@ class SolverConfig:
     end: float
     gravity_ramp: float = 0.0
     shifting: float = 0.0
+    #: Morris' viscous term in place of Cleary's (``numerics.viscous_term``, physics/fluid.py)
+    morris_viscosity: bool = True
     motions: list[WallMotion] = field(default_factory=list)
     inlets: list = field(default_factory=list)  # solver.inlets.InletSource
     outlets: list = field(default_factory=list)  # solver.outlets.OutletSink
@@ -126,9 +128,9 @@ class SolverConfig:
         return (self.kernel, self.h, self.norm, self.support)
 
     @property
-    def scheme(self) -> tuple[float, float, float, float, float]:
-        """(xi, eta^2, alpha, delta, spacing) for the fluid pair kernels."""
-        return (self.xi, self.eta2, self.alpha, self.delta, self.spacing)
+    def scheme(self) -> tuple[float, float, float, float, float, bool]:
+        """(xi, eta^2, alpha, delta, spacing, Morris viscosity) for the fluid pair kernels."""
+        return (self.xi, self.eta2, self.alpha, self.delta, self.spacing, self.morris_viscosity)
 
     @property
     def nu_max(self) -> float:

@@ -1,5 +1,6 @@
-"""Fluid pair terms against independent numbers: Cleary's viscous constant, the
-two-particle pressure force, and the cell list against brute force."""
+"""Fluid pair terms against independent numbers: Cleary's viscous constant, Morris'
+viscous term against the lattice's second moment, the two-particle pressure force, and
+the cell list against brute force."""
 
 import numpy as np
 import pytest
@@ -23,6 +24,7 @@ def _rates(
     lo=None,
     hi=None,
     gravity=(0.0, 0.0, 0.0),
+    morris=False,
 ):
     n, dim = x.shape
     material = np.zeros(n, dtype=np.int64)
@@ -48,7 +50,7 @@ def _rates(
         grid.kernel_tuple,
         (kind, h, K.normalisation(kind, dim, h), support),
         (rho0, np.array([c]), visc_pair),
-        (viscous_xi(dim), 1e-8 * h * h, 0.0, 0.0, 1.0),
+        (viscous_xi(dim), 1e-8 * h * h, 0.0, 0.0, 1.0, morris),
         np.array(gravity, dtype=float),
         (drho, acc),
         None,
@@ -77,6 +79,38 @@ def test_cleary_viscosity_reproduces_laplacian_2d():
     assert abs(acc[centre, 1]) < 1e-9
 
 
+def _shear_lattice(dim):
+    """A unit lattice around the origin with u = (y^2, 0, ...): laplacian u_x = 2."""
+    g = np.arange(-8, 9, dtype=float)
+    x = np.stack([a.ravel() for a in np.meshgrid(*[g] * dim, indexing="ij")], axis=1)
+    v = np.zeros_like(x)
+    v[:, 0] = x[:, 1] ** 2
+    return x, v, int(np.argmin(np.linalg.norm(x, axis=1)))
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("ratio", [1.3, 1.5, 2.0])
+def test_morris_viscosity_reads_the_second_moment(dim, ratio):
+    """Morris' term at the centre of the lattice is exactly 2 mu m2 with the lattice's
+    second moment m2 = -sum_b y_b^2 F(r_b) (1 in the continuum), summed here by brute
+    force; at h = 1.5 dx and above m2 is within 0.3 % of 1, where Cleary's term reads
+    the fourth moment (0.886 of its value for Wendland C2 at 1.5 dx in 2D)."""
+    kind = K.WENDLAND_C2
+    x, v, centre = _shear_lattice(dim)
+    n = len(x)
+    mu = 0.5
+    _, acc, _ = _rates(x, v, np.ones(n), np.ones(n), kind=kind, h=ratio, mu=mu, morris=True)
+    norm = K.normalisation(kind, dim, ratio)
+    r = np.linalg.norm(x, axis=1)
+    inside = (r > 0.0) & (r < K.support_radius(kind, ratio))
+    f = np.array([K.kernel_wf(kind, ri / ratio, norm, ratio)[1] for ri in r[inside]])
+    m2 = -np.sum(x[inside, 1] ** 2 * f)
+    assert acc[centre, 0] == pytest.approx(2.0 * mu * m2, rel=1e-12)
+    assert np.all(np.abs(acc[centre, 1:]) < 1e-12)
+    if ratio >= 1.5:
+        assert acc[centre, 0] == pytest.approx(2.0 * mu, rel=0.003)
+
+
 def test_two_particle_pressure_force():
     """Two particles at rest, one compressed: a_a = -m (P_a/rho_a^2 + P_b/rho_b^2) grad W."""
     h = 1.0
@@ -95,14 +129,15 @@ def test_two_particle_pressure_force():
     assert acc[1, 0] == pytest.approx(-expected, rel=1e-12)  # equal masses: equal and opposite
 
 
-def test_momentum_conserved_by_pair_terms():
+@pytest.mark.parametrize("morris", [False, True])
+def test_momentum_conserved_by_pair_terms(morris):
     rng = np.random.default_rng(3)
     dim = 3
     x = rng.uniform(0.0, 6.0, size=(300, dim))
     v = rng.normal(size=(300, dim))
     rho = 1.0 + 0.01 * rng.normal(size=300)
     mass = rng.uniform(0.5, 1.5, size=300)
-    _, acc, _ = _rates(x, v, rho, mass, kind=K.CUBIC_SPLINE, h=0.8)
+    _, acc, _ = _rates(x, v, rho, mass, kind=K.CUBIC_SPLINE, h=0.8, morris=morris)
     total = (mass[:, None] * acc).sum(axis=0)
     scale = (mass[:, None] * np.abs(acc)).sum()
     assert np.all(np.abs(total) < 1e-12 * scale)

@@ -142,6 +142,12 @@ def wall_gap(x: np.ndarray, dx: float, along: int, span, normal: int, surface: f
 CHANNEL_H, CHANNEL_U = 0.1, 1.0  # [m], [m/s]
 CHANNEL_IN, CHANNEL_OUT = 0.05, 0.5  # inlet and outlet x [m]
 CHANNEL_STEADY = (0.8, 1.2)  # [s] the window of the steady checks
+#: samples over the steady window: every 0.0125 s, 1.25 layer periods (dx / u) at dx 0.01
+#: and 2.5 at 0.005, so that the samples see the inlet's layers at four phases. Every
+#: 0.05 s (5 periods) each sample saw the same phase, and whether a layer sat just
+#: inside or just outside x = CHANNEL_IN decided the count: 452 or 459 of 450 for two
+#: forms of the viscous term whose flows differ by nothing else
+CHANNEL_SAMPLES = 33
 CHANNEL_COUNT_TOL = 0.02
 CHANNEL_SPEED_TOL = 0.03
 
@@ -192,7 +198,7 @@ def run_inlet_channel(spacing: float = 0.01, boundary: str = "mdbc") -> Result:
     full = (CHANNEL_OUT - CHANNEL_IN) * h / spacing**2
     inner = (CHANNEL_IN + 0.05, CHANNEL_OUT - 0.05)  # clear of the inlet and outlet
     counts, speeds, gaps = [], [], []
-    for t in np.arange(CHANNEL_STEADY[0], CHANNEL_STEADY[1] + 1e-9, 0.05):
+    for t in np.linspace(*CHANNEL_STEADY, CHANNEL_SAMPLES):
         run.run_to(float(t))
         x, v = run.state.fluid["x"], run.state.fluid["v"]
         counts.append(np.count_nonzero((x[:, 0] > CHANNEL_IN) & (x[:, 0] < CHANNEL_OUT)))

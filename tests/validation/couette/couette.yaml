@@ -6,12 +6,9 @@
 #   diffusion. The moving plate travels 1.25e-5 m (a quarter spacing) by t = 0.5 s.
 # Resolution: spacing 5e-5 (20 particles across the gap, default suite), 2.5e-5 (40,
 #   validate.py).
-# Kernel: the quintic spline at h = 2 dx. Cleary's viscous term samples the fourth moment
-#   of grad W, which on a square lattice that the flow keeps aligned differs from its
-#   continuum value: sum x^2 y^2 F / r^2 is 0.81 of it for Wendland C2 at h = 1.3 dx,
-#   0.94 for the quintic at 1.3 dx, 0.99 for the quintic at 2 dx. The steady velocity
-#   scales with its inverse (23 % too fast with Wendland C2 at 1.3 dx), so the laminar
-#   checks of xi = d + 2 use the kernel and h at which the lattice sum is converged.
+# Kernel: Wendland C2 at h = 1.5 dx with the default (Morris) viscous term, as the
+#   Poiseuille validation (its header says why). Measured, worst error / v_max: 0.29 %
+#   at 20 across, 0.34 % at 40 (0.85 % at 20 across and h = 1.3 dx).
 # Expected runtime: about 5 s (20), about a minute (40), to t = 0.5 s.
 # Look at: the point probes centre_* (y = L/2) and quarter_* (y = L/4), averaged over x.
 name: couette
@@ -23,8 +20,7 @@ domain:
   periodic: [true, false]
 particles:
   spacing: 5.0e-5
-  smoothing_ratio: 2.0         # see the kernel note in the header
-  kernel: quintic_spline
+  smoothing_ratio: 1.5         # see the kernel note in the header
 materials:
   water:
     type: fluid

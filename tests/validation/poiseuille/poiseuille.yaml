@@ -6,12 +6,16 @@
 #   0.125 h^2 / nu sets dt anyway. No artificial viscosity, no density diffusion.
 # Resolution: spacing 5e-5 (20 particles across the gap, default suite), 2.5e-5 (40,
 #   validate.py).
-# Kernel: the quintic spline at h = 2 dx. Cleary's viscous term samples the fourth moment
-#   of grad W, which on a square lattice that the flow keeps aligned differs from its
-#   continuum value: sum x^2 y^2 F / r^2 is 0.81 of it for Wendland C2 at h = 1.3 dx,
-#   0.94 for the quintic at 1.3 dx, 0.99 for the quintic at 2 dx. The steady velocity
-#   scales with its inverse (23 % too fast with Wendland C2 at 1.3 dx), so the laminar
-#   checks of xi = d + 2 use the kernel and h at which the lattice sum is converged.
+# Kernel: Wendland C2 (the default) at h = 1.5 dx, the smoothing ratio the accurate-
+#   defaults issue proposes, with the default viscous term (Morris et al. 1997,
+#   numerics.viscous_term: morris). That term reads the lattice's second moment of
+#   grad W, -sum y^2 F: 0.974 of its continuum value at the default h = 1.3 dx, 0.997 at
+#   1.5 dx (tests/unit/test_fluid_terms.py), and the steady velocity scales with its
+#   inverse. Measured, worst error / v_max at 20 across: 2.4 % at 1.3 dx (a miss),
+#   0.21 % at 1.5 dx (0.19 % at 40). Cleary's central term (viscous_term: cleary) reads
+#   the fourth moment instead, anisotropic on the lattice: sum x^2 y^2 F / r^2 is 0.81 of
+#   its continuum value at 1.3 dx and 0.886 at 1.5 dx, and the flow runs 23 % and 12.7 %
+#   too fast (0.6 % with the quintic spline at h = 2 dx, this file's kernel before).
 # Expected runtime: about 5 s (20), about a minute (40), to t = 0.5 s.
 # Look at: the point probes centre_* (y = L/2) and quarter_* (y = L/4), averaged over x.
 name: poiseuille
@@ -23,8 +27,7 @@ domain:
   periodic: [true, false]
 particles:
   spacing: 5.0e-5
-  smoothing_ratio: 2.0         # see the kernel note in the header
-  kernel: quintic_spline
+  smoothing_ratio: 1.5         # see the kernel note in the header
 gravity: [2.0e-4, 0.0]        # the driving body force F
 materials:
   water:

@@ -16,9 +16,10 @@
 # Periodic in x; sound speed 2.5e-3 m/s (Mach 0.006); no artificial viscosity, no
 #   density diffusion.
 # Resolution: spacing 5e-5 (20 particles across, default suite), 2.5e-5 (40, validate.py).
-# Kernel: the quintic spline at h = 2 dx, as the Poiseuille validation (its header says why).
-# Expected runtime: about a minute (20 across), about 30 minutes (40), to t = 0.6 s, on
-#   one core (measured 55 s and 1770 s).
+# Kernel: Wendland C2 at h = 1.5 dx with the default (Morris) viscous term, as the
+#   Poiseuille validation (its header says why).
+# Expected runtime: about a minute (20 across), about 11 minutes (40), to t = 0.6 s, on
+#   one core (measured 45 s and 637 s).
 # Look at: velocity, shear_rate and viscosity against y.
 name: bingham_channel
 description: Bingham fluid in a channel driven by a body force (plug flow)
@@ -29,8 +30,7 @@ domain:
   periodic: [true, false]
 particles:
   spacing: 5.0e-5
-  smoothing_ratio: 2.0         # see the kernel note in the header
-  kernel: quintic_spline
+  smoothing_ratio: 1.5         # see the kernel note in the header
 gravity: [2.0e-4, 0.0]
 materials:
   slurry:

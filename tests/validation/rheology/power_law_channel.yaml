@@ -10,9 +10,10 @@
 #   |y - H| < 0.2 H, and the profile is compared outside that core.
 # Periodic in x; sound speed 100 u_max; no artificial viscosity, no density diffusion.
 # Resolution: spacing 5e-5 (20 particles across, default suite), 2.5e-5 (40, validate.py).
-# Kernel: the quintic spline at h = 2 dx, as the Poiseuille validation (see its header:
-#   Cleary's term on the lattice at Wendland C2, h = 1.3 dx, is 23 % too weak; the
-#   default scheme of the accurate-defaults issue will remove this).
+# Kernel: Wendland C2 at h = 1.5 dx with the default (Morris) viscous term, as the
+#   Poiseuille validation (its header says why). Measured at 20 across: 1.3 % of u_max
+#   (4.4 % with Morris' term and the quintic spline at h = 2 dx); n = 1.5 at 40 across:
+#   0.74 %.
 # Expected runtime: about 20 s (20 across), a few minutes (40), to t = 1.5 s.
 # Look at: velocity and viscosity against y.
 name: power_law_channel
@@ -24,8 +25,7 @@ domain:
   periodic: [true, false]
 particles:
   spacing: 5.0e-5
-  smoothing_ratio: 2.0         # see the kernel note in the header
-  kernel: quintic_spline
+  smoothing_ratio: 1.5         # see the kernel note in the header
 gravity: [3.0e-4, 0.0]
 materials:
   paste:
