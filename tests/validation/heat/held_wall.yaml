@@ -15,7 +15,7 @@ description: Wall held at 400 K against a body at 300 K (erfc solution)
 dimensions: 2
 domain:
   min: [-0.05, 0.0]
-  max: [0.65, 0.08]
+  max: [0.65, 0.1]
   periodic: [false, true]
 particles:
   spacing: 0.01
@@ -31,11 +31,11 @@ bodies:
   - name: body
     role: fluid
     material: body
-    shape: {type: box, min: [0.0, 0.0], max: [0.6, 0.08]}
+    shape: {type: box, min: [0.0, 0.0], max: [0.6, 0.1]}
     initial: {temperature: 300.0}
   - name: hot_wall
     role: wall
-    shape: {type: box, min: [0.0, 0.0], max: [0.6, 0.08]}
+    shape: {type: box, min: [0.0, 0.0], max: [0.6, 0.1]}
     open_faces: ["+x", "-y", "+y"]
     thermal: {temperature: 400.0}
 time:

@@ -19,7 +19,7 @@ description: Heat-transfer wall (h = 200 W/m^2/K to 400 K) against a body at 300
 dimensions: 2
 domain:
   min: [-0.05, 0.0]
-  max: [0.65, 0.08]
+  max: [0.65, 0.1]
   periodic: [false, true]
 particles:
   spacing: 0.01
@@ -35,11 +35,11 @@ bodies:
   - name: body
     role: fluid
     material: body
-    shape: {type: box, min: [0.0, 0.0], max: [0.6, 0.08]}
+    shape: {type: box, min: [0.0, 0.0], max: [0.6, 0.1]}
     initial: {temperature: 300.0}
   - name: convective_wall
     role: wall
-    shape: {type: box, min: [0.0, 0.0], max: [0.6, 0.08]}
+    shape: {type: box, min: [0.0, 0.0], max: [0.6, 0.1]}
     open_faces: ["+x", "-y", "+y"]
     thermal: {heat_transfer_coefficient: 200.0, temperature: 400.0}
 time:

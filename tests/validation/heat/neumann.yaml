@@ -24,7 +24,7 @@ description: Two-phase Neumann problem, ice/water (freezing from a cold wall)
 dimensions: 2
 domain:
   min: [-0.05, 0.0]
-  max: [0.65, 0.08]
+  max: [0.65, 0.1]
   periodic: [false, true]
 particles:
   spacing: 0.01
@@ -41,11 +41,11 @@ bodies:
   - name: water
     role: fluid
     material: water
-    shape: {type: box, min: [0.0, 0.0], max: [0.6, 0.08]}
+    shape: {type: box, min: [0.0, 0.0], max: [0.6, 0.1]}
     initial: {temperature: 278.15}
   - name: cold_wall
     role: wall
-    shape: {type: box, min: [0.0, 0.0], max: [0.6, 0.08]}
+    shape: {type: box, min: [0.0, 0.0], max: [0.6, 0.1]}
     open_faces: ["+x", "-y", "+y"]
     thermal: {temperature: 263.15}
 time:

@@ -16,7 +16,7 @@ description: Two slabs in contact, k2 / k1 = 10 (erf solution)
 dimensions: 2
 domain:
   min: [-0.45, 0.0]
-  max: [1.05, 0.08]
+  max: [1.05, 0.1]
   periodic: [false, true]
 particles:
   spacing: 0.01
@@ -38,12 +38,12 @@ bodies:
   - name: left
     role: fluid
     material: poor
-    shape: {type: box, min: [-0.4, 0.0], max: [0.0, 0.08]}
+    shape: {type: box, min: [-0.4, 0.0], max: [0.0, 0.1]}
     initial: {temperature: 300.0}
   - name: right
     role: fluid
     material: good
-    shape: {type: box, min: [0.0, 0.0], max: [1.0, 0.08]}
+    shape: {type: box, min: [0.0, 0.0], max: [1.0, 0.1]}
     initial: {temperature: 400.0}
 time:
   end: 0.25

@@ -15,7 +15,7 @@ description: One-phase Stefan problem, St = 0.1 (melting from a held wall)
 dimensions: 2
 domain:
   min: [-0.05, 0.0]
-  max: [0.35, 0.08]
+  max: [0.35, 0.1]
   periodic: [false, true]
 particles:
   spacing: 0.01
@@ -32,11 +32,11 @@ bodies:
   - name: pcm
     role: fluid
     material: pcm
-    shape: {type: box, min: [0.0, 0.0], max: [0.3, 0.08]}
+    shape: {type: box, min: [0.0, 0.0], max: [0.3, 0.1]}
     initial: {temperature: 300.0}
   - name: hot_wall
     role: wall
-    shape: {type: box, min: [0.0, 0.0], max: [0.3, 0.08]}
+    shape: {type: box, min: [0.0, 0.0], max: [0.3, 0.1]}
     open_faces: ["+x", "-y", "+y"]
     thermal: {temperature: 310.0}
 time:

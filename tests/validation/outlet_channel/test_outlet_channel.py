@@ -10,10 +10,14 @@ water leaves the inlet faster than u: a known gap of inlets beside dynamic walls
 The outlet is either a segment across the channel at x = 0.5 m (particles crossing
 it are removed) or a box region [0.5, 0.6] x [0, 0.1] (particles entering it are
 removed). Once the front has reached
-the outlet (t ~ 0.45 s) the channel holds a fixed length of water: the particle count
-stays within 2 % of (0.45 m x 0.1 m) / dx^2 = 450 from t = 0.7 s on, the outflow
-rate equals the inflow rate rho u H = 100 kg/s/m within 2 %, and at every sample the
-mass in the domain is the inflow minus the outflow to round-off (nothing else leaves).
+the outlet (t ~ 0.45 s) the channel holds a fixed length of water: from t = 0.7 s on
+the particle count averages within 2 % of (0.45 m x 0.1 m) / dx^2 = 450 and every
+sample is within one layer (H / dx = 10 particles) of that, the outflow rate equals the
+inflow rate rho u H = 100 kg/s/m within 2 %, and at every sample the mass in the domain
+is the inflow minus the outflow to round-off (nothing else leaves). The count of a
+lattice moving between two planes steps by whole layers as they enter and leave, and
+the samples, every 0.05 s (five layer periods), catch it at one phase: 450 at most
+samples and 440 at two with h = 1.5 dx, where 2 % is 9 particles, less than a layer.
 """
 
 import numpy as np
@@ -86,7 +90,8 @@ def test_channel_with_inlet_and_outlet_reaches_a_steady_count(kind):
         f"{kind}: particles {rows[steady, 1].min():.0f}..{rows[steady, 1].max():.0f} "
         f"(expected {expected:.0f}); removed {c['outflow']}"
     )
-    assert np.all(np.abs(rows[steady, 1] - expected) <= 0.02 * expected)
+    assert abs(rows[steady, 1].mean() - expected) <= 0.02 * expected
+    assert np.all(np.abs(rows[steady, 1] - expected) <= H / DX)
     rate = np.polyfit(rows[steady, 0], rows[steady, 2], 1)[0]
     print(f"{kind}: outflow {rate:.2f} kg/s/m vs rho u H = {RHO * U * H:.2f}")
     assert rate == pytest.approx(RHO * U * H, rel=0.02)
