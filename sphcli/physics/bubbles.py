@@ -76,9 +76,12 @@ a plate: its buoyancy brings it back against the plate in every step, and a rebo
 from a contact that was there already would make it jitter at e times the speed it
 gained in the step. A bubble that arrives from clear liquid bounces (a 2 mm bubble at
 0.29 m/s under a plate, at e = 0.5 and steps of 1 ms: 4 times in 22 ms, then it rests;
-tests/unit/test_bubbles.py). On a flat face the plane is exact; near a face's edge,
-where the wall normals fan out, the fit is off by a little (a bubble 3.4 mm from a
-block's edge rested 4.8e-7 m, 3e-4 R, into it; tests/regression/test_restart_bubbles.py).
+tests/unit/test_bubbles.py). On a flat face the plane is exact. At a box's edge the
+face's last particles carry the other face's normal, and a particle of another group
+on the plane's first layer stands in for them (physics/grains.py, "Walls"): bubbles
+resting under a block stay out of it to round-off up to its edge (4e-15 R;
+tests/regression/test_restart_bubbles.py; before, one 3.4 mm from the edge rested
+3e-4 R into it, and with h = 1.5 dx one within a spacing of the edge 8 % R).
 
 A grain's sphere (centre x_s, radius R_s, velocity v_s, of a grain of mass M,
 world inverse inertia I^-1 = R_q diag(1 / I_k) R_q^T and arm a = x_s - x_g) and a bubble
@@ -157,6 +160,7 @@ from sphcli.physics.grains import (
     ALIGNED,
     SAME_PLANE,
     face_touch2,
+    first_layer_nearest,
     quaternion_rotation,
     wall_planes,
 )
@@ -456,7 +460,7 @@ def bubble_walls(x, v, radius, which, walls, cells, grid, consts, hits):
         for p in range(planes):
             c = chosen[p]
             nlen = math.sqrt(nsum[c, 0] ** 2 + nsum[c, 1] ** 2 + nsum[c, 2] ** 2)
-            if wsum[c] <= 0.0 or nlen <= 0.0 or nearest[c] > touch2:
+            if wsum[c] <= 0.0 or nlen <= 0.0:
                 continue
             h = hsum[c] / wsum[c]
             if h >= ri:
@@ -464,6 +468,13 @@ def bubble_walls(x, v, radius, which, walls, cells, grid, consts, hits):
             nx = nsum[c, 0] / nlen
             ny = nsum[c, 1] / nlen
             nz = nsum[c, 2] / nlen
+            if nearest[c] > touch2:
+                # a box's edge (physics/grains.py, "Walls")
+                near2 = first_layer_nearest(
+                    i, x, cell_of[i], reach, walls, cells[1:], grid, (nx, ny, nz, h), extra
+                )
+                if near2 > touch2:
+                    continue
             ux = v[i, 0] - vsum[c, 0] / wsum[c]
             uy = v[i, 1] - vsum[c, 1] / wsum[c]
             uz = v[i, 2] - vsum[c, 2] / wsum[c]

@@ -93,7 +93,15 @@ sqrt((R + dx / 2)^2 + (d - 1) (dx / 2)^2) of the centre (the farthest the neares
 particle of a first wall layer can be from a sphere touching that face): the tangent
 planes of a convex wall's farther groups (the sides of an impeller's shaft) come
 closer to the centre than the wall itself, and would push a sphere that does not
-touch it.
+touch it. The particles of a box's edge carry the normal of one of its two faces, so
+the other face's group ends a spacing short of the edge; where a plane the sphere
+overlaps has no particle of its group within that distance, a particle of another
+group that lies on the plane's first layer (0 to dx behind it) counts for it
+(``first_layer_nearest``). Without it a bubble rising under a block within a spacing
+of its edge passed 8 % of its radius into the block (measured with h = 1.5 dx,
+tests/regression/test_restart_bubbles.py). The tangent plane of a curved wall's group
+45 degrees away lies less than dx in front of the nearer particles only on a wall
+curved tighter than a radius of 2.2 dx.
 The contact is that of a sphere with a half-space of infinite mass and of the grain's
 own material: R* = R, m* = m, E* and G* of two bodies of that material, I_r = I + m R^2;
 the tangential and rolling springs of each plane are kept with its normal and found
@@ -577,6 +585,40 @@ def contact_possible(axes, spheres, cells, walls, grid, consts):
     return False
 
 
+@njit(cache=True)
+def first_layer_nearest(i, x, cell, reach, walls, cells, grid, plane, spacing):
+    """The squared distance from the centre ``x[i]`` to the nearest wall particle on
+    the first layer of ``plane`` = (nx, ny, nz, h) (the unit normal toward the centre
+    and the centre's distance from the face): 0 < (x_i - x_k) . n - h <= ``spacing``,
+    among the particles within ``reach``; inf for none (module docstring, "Walls").
+    ``walls``, ``cells`` and ``grid`` as for ``wall_planes``."""
+    wx_ = walls[0]
+    cell_start, cell_order = cells
+    ncell, period, offsets = grid
+    three = wx_.shape[1] == 3
+    nx, ny, nz, h = plane
+    cx, cy, cz = cell_coords(cell, ncell)
+    best = np.inf
+    for row in range(offsets.shape[0]):
+        ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(row, cx, cy, cz, grid, cell_start)
+        if not ok:
+            continue
+        for part in range(2):
+            lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
+            for slot in range(lo, hi):
+                k = cell_order[slot]
+                rx = x[i, 0] - wx_[k, 0] + sx
+                ry = x[i, 1] - wx_[k, 1] + sy
+                rz = (x[i, 2] - wx_[k, 2] + sz) if three else 0.0
+                r2 = rx * rx + ry * ry + rz * rz
+                if r2 >= reach * reach or r2 >= best:
+                    continue
+                behind = rx * nx + ry * ny + rz * nz - h
+                if 0.0 < behind <= spacing:
+                    best = r2
+    return best
+
+
 @njit(cache=True, inline="always")
 def wall_planes(i, x, cell, radius, reach, walls, owner, cells, grid, consts):
     """The wall planes a sphere of ``radius`` [m] at ``x[i]`` (on the grid's ``cell``)
@@ -750,7 +792,7 @@ def wall_contacts(axes, grains, wall_history, walls, rigid, cells, grid, tables,
         for p in range(planes):
             c = chosen[p]
             nlen = math.sqrt(nsum[c, 0] ** 2 + nsum[c, 1] ** 2 + nsum[c, 2] ** 2)
-            if wsum[c] <= 0.0 or nlen <= 0.0 or nearest[c] > touch2:
+            if wsum[c] <= 0.0 or nlen <= 0.0:
                 continue
             delta = ri - hsum[c] / wsum[c]
             if delta <= 0.0:
@@ -758,6 +800,22 @@ def wall_contacts(axes, grains, wall_history, walls, rigid, cells, grid, tables,
             nx = nsum[c, 0] / nlen
             ny = nsum[c, 1] / nlen
             nz = nsum[c, 2] / nlen
+            if nearest[c] > touch2:
+                # a box's edge: the face's last particles carry the other face's normal
+                plane = (nx, ny, nz, hsum[c] / wsum[c])
+                near2 = first_layer_nearest(
+                    i,
+                    x,
+                    grain_cell[i],
+                    ri + extra,
+                    walls,
+                    (cell_start, cell_order),
+                    grid,
+                    plane,
+                    0.5 * extra,
+                )
+                if near2 > touch2:
+                    continue
             # the sphere's contact point -R n against the wall's velocity
             ux = v[i, 0] - vsum[c, 0] / wsum[c] - ri * (w[i, 1] * nz - w[i, 2] * ny)
             uy = v[i, 1] - vsum[c, 1] / wsum[c] - ri * (w[i, 2] * nx - w[i, 0] * nz)

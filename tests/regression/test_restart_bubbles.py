@@ -68,11 +68,11 @@ def test_bubbles_meeting_walls_and_grains_restart_bit_for_bit(tmp_path, integrat
     assert half.extra["bubbles_counts"][BOUNCED] > 0
     x, radius = ex["bubbles_x"], 0.5 * sphere_diameter(ex["bubbles_volume"])
     # some rest under the lid (its underside y = 0.05 over 0.06 < x < 0.09), none in it
-    # but by the plane fit's error near its edges, where the wall normals fan out
-    # (measured: 4.8e-7 m, 3e-4 of the radius, 3.4 mm from the edge)
+    # up to its edges, where the underside's last particles carry the side's normal
+    # (physics/grains.py "Walls"; measured 4e-15 of the radius)
     under = (x[:, 0] > 0.06) & (x[:, 0] < 0.09) & (x[:, 1] < 0.05)
     top = x[under, 1] + radius[under]
-    assert (top - 0.05 <= 1e-3 * radius[under]).all()
+    assert (top - 0.05 <= 1e-12 * radius[under]).all()
     assert np.isclose(top, 0.05, rtol=0, atol=1e-9).any()
     # and none is inside a grain (the grains move in their own sub-steps before)
     gap = np.linalg.norm(x[:, None, :2] - ex["sphere_x"][None], axis=2)
