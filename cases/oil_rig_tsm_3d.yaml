@@ -44,6 +44,7 @@ domain:
 
 particles:
   spacing: 5.0
+  smoothing_ratio: 1.3         # as its gallery pictures were made (the default was 1.3)
 
 gravity: [0.0, 0.0, -9.81]
 

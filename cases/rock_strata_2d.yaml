@@ -32,6 +32,7 @@ domain:
 
 particles:
   spacing: 0.001
+  smoothing_ratio: 1.3         # as its gallery pictures were made (the default was 1.3)
 
 gravity: [0.0, 0.0]
 

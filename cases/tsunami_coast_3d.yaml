@@ -34,6 +34,7 @@ domain:                                 # periodic across the coast: a row of ba
 
 particles:
   spacing: 0.05
+  smoothing_ratio: 1.3         # as its gallery pictures were made (the default was 1.3)
 
 gravity: [0.0, 0.0, -9.81]
 

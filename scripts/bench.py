@@ -1,7 +1,7 @@
 #!/usr/bin/env python
 """Benchmarks of the sphcli solver (issue 5), against the yardstick of the same run.
 
-usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,m,h,r,b,c,g,p,s,d,f]
+usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,n,m,h,r,b,c,g,p,s,d,f]
                                [--json FILE] [--stability] [--no-startup] [--no-tts]
                                [--loop-seconds S]
 
@@ -10,6 +10,10 @@ Cases
      at the top, dx = 0.01 (23,618 particles: 20,000 fluid, 3,618 wall in 3 layers),
      Wendland C2, h = 1.3 dx, c_s = 10 sqrt(2 g H) = 62.64 m/s, artificial viscosity
      0.1, no physical viscosity, symplectic integrator (one force evaluation per step)
+  n  case a as a user writes it: the spacing and water (mu = 1e-3 Pa s) only, so the
+     default scheme (h = 1.5 dx, Morris' viscous term, artificial viscosity 0.01,
+     predictor-corrector); its time to t = 0.1 s against case a's is the cost of the
+     defaults (target: at most 1.5)
   m  case a on mDBC walls (physics/boundary.py ``mdbc``): its step cost against case
      a's is the cost of the ghost-node density
   h  case a with heat on: the column at 350 K, the tank's walls held at 300 K; its
@@ -177,6 +181,18 @@ def case_a(dx: float, end: float = 2.0) -> dict:
         "output": {"interval": FRAME_INTERVAL, "fields": FRAME_FIELDS},
         "numerics": {"artificial_viscosity": 0.1, "integrator": "symplectic"},
     }
+
+
+def case_n(dx: float, end: float = 2.0) -> dict:
+    """Case a as a user writes it: the default scheme (module docstring)."""
+    data = case_a(dx, end)
+    data["name"] = "bench_dam_break_2d_defaults"
+    data["description"] = "benchmark case n: case a at the default scheme"
+    data["particles"] = {"spacing": dx}
+    data["materials"]["water"]["viscosity"] = 1.0e-3
+    del data["bodies"][1]["boundary"]
+    del data["numerics"]
+    return data
 
 
 def case_h(dx: float, end: float = 2.0) -> dict:
@@ -424,6 +440,7 @@ def case_f(dx: float, end: float = 1.0) -> dict:
 
 CASE_BUILDERS = {
     "a": case_a,
+    "n": case_n,
     "m": case_m,
     "h": case_h,
     "r": case_r,
@@ -437,6 +454,7 @@ CASE_BUILDERS = {
 }
 CASE_TITLES = {
     "a": "2D dam break (PySPH)",
+    "n": "2D dam break, default scheme",
     "m": "2D dam break on mDBC walls",
     "h": "2D dam break with heat",
     "r": "2D dam break with a floating box",
@@ -454,6 +472,7 @@ CASE_TITLES = {
 SIZES = {
     "full": {
         "a": [("a", "dx=0.01", 0.01, 23_618)],
+        "n": [("n", "dx=0.01", 0.01, 23_618)],
         "m": [("m", "dx=0.01", 0.01, 23_618)],
         "h": [("h", "dx=0.01", 0.01, 23_618)],
         "r": [("r", "dx=0.01", 0.01, 24_062)],
@@ -471,6 +490,7 @@ SIZES = {
     },
     "quick": {
         "a": [("a", "dx=0.02", 0.02, 6_818)],
+        "n": [("n", "dx=0.02", 0.02, 6_818)],
         "m": [("m", "dx=0.02", 0.02, 6_818)],
         "h": [("h", "dx=0.02", 0.02, 6_818)],
         "r": [("r", "dx=0.02", 0.02, 7_022)],
@@ -1195,20 +1215,24 @@ def report(result: dict) -> str:
                     f"{_fmt(s.get('build_seconds'), '.2f')}, first step "
                     f"{_fmt(s.get('first_step_seconds'), '.2f')})"
                 )
-    tts = result.get("time_to_solution")
-    if tts:
+    for key, tts in (
+        ("a", result.get("time_to_solution")),
+        ("n", result.get("time_to_solution_default")),
+    ):
+        if not tts:
+            continue
         if tts.get("wall_seconds") is None:
-            parts.append(f"  case a time to solution: ERROR {tts.get('error')}")
+            parts.append(f"  case {key} time to solution: ERROR {tts.get('error')}")
         else:
             parts.append(
-                f"  case a dx={tts['dx']} to t = {tts['end']} s ({tts['threads']} thr): "
+                f"  case {key} dx={tts['dx']} to t = {tts['end']} s ({tts['threads']} thr): "
                 f"{tts['wall_seconds']:.2f} s wall, {tts['steps']} steps, "
                 f"{_mps(tts.get('particle_steps_per_second'))} M p-steps/s incl. frames, "
                 f"finite: {tts['finite']}, front x = {_fmt(tts.get('front_x'), '.3f')} m"
                 + (f", ERROR {tts['error']}" if tts.get("error") else "")
             )
             parts.append(
-                f"  frame share (case a, measured): {tts['frame_share']:.1%} "
+                f"  frame share (case {key}, measured): {tts['frame_share']:.1%} "
                 f"({tts['frames']} frames, {tts['frame_seconds']:.3f} s of "
                 f"{tts['wall_seconds']:.2f} s)"
             )
@@ -1318,6 +1342,10 @@ def analyse(result: dict, max_threads: int) -> None:
             f"{tts['frame_share']:.1%}",
             tts["frame_share"] <= 0.10,
         )
+        ttn = result.get("time_to_solution_default")
+        if ttn and ttn.get("wall_seconds") is not None:
+            ratio = ttn["wall_seconds"] / tts["wall_seconds"]
+            target("n: wall s to t = 0.1 s / case a's", "<= 1.5", ratio, ratio <= 1.5, ".2f")
     stab = result.get("stability")
     if stab:
         target("a: stable to t = 2 s", "finite", str(stab["finite"]), bool(stab["finite"]))
@@ -1474,7 +1502,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     ap.add_argument(
         "--cases",
-        default="a,m,h,r,b,c,g,p,s,d,f",
+        default="a,n,m,h,r,b,c,g,p,s,d,f",
         help="cases to run, comma-separated (a,m,h,r,b,c,g,p,s,d,f)",
     )
     ap.add_argument("--json", type=Path, help="write the records and derived numbers here")
@@ -1537,7 +1565,7 @@ def main(argv: list[str] | None = None) -> int:
     for case in cases:
         for key, label, dx, n_est in SIZES[mode][case]:
             spec = {"case": key, "dx": dx}
-            dim = 2 if key in ("a", "m", "h", "r") else 3
+            dim = 2 if key in ("a", "n", "m", "h", "r") else 3
             for t in threads:
                 log(f"case {key} {label} (dx={dx}), {t} thread(s) ...")
                 # yardstick before and after (drift on a shared machine), ours between
@@ -1573,6 +1601,12 @@ def main(argv: list[str] | None = None) -> int:
         log(f"case a to t = 0.1 s with frames (dx={a_dx}, {max_threads} thr) ...")
         payload = json.dumps({"spec": {"case": "a", "dx": a_dx}, "threads": max_threads})
         result["time_to_solution"] = _run_child(["--child", "tts", payload], timeout=timeout)
+    if not args.no_tts and "n" in cases:
+        log(f"case n to t = 0.1 s with frames (dx={a_dx}, {max_threads} thr) ...")
+        payload = json.dumps({"spec": {"case": "n", "dx": a_dx}, "threads": max_threads})
+        result["time_to_solution_default"] = _run_child(
+            ["--child", "tts", payload], timeout=timeout
+        )
     if not args.no_startup:
         log("start-up: cold (empty NUMBA_CACHE_DIR) and warm ...")
         result["startup"] = run_startup(max_threads)

@@ -93,16 +93,25 @@ class Domain(CaseModel):
     )
 
 
+#: the default h / dx of a case without solid bodies, and of a case with them
+#: (``Particles.smoothing_ratio``)
+FLUID_SMOOTHING_RATIO = 1.5
+SOLID_SMOOTHING_RATIO = 1.3
+
+
 class Particles(CaseModel):
     """Particle lattice and smoothing kernel."""
 
     spacing: PositiveFloat = Field(description="initial particle spacing dx [m]")
-    smoothing_ratio: PositiveFloat = Field(
-        default=1.3,
-        description="h / dx: smoothing length in units of the spacing [-]; with"
-        " wendland_c2, 1.3 makes the gradient of a linear field read 2.6 % low on a lattice"
-        " (2.1 % in 3D), so water at rest carries that much extra pressure at depth;"
-        " 1.5 keeps it within 0.3 %",
+    smoothing_ratio: PositiveFloat | None = Field(
+        default=None,
+        description="h / dx: smoothing length in units of the spacing [-]; default 1.5,"
+        " or 1.3 in a case with solid bodies. With wendland_c2 at 1.5 the gradient of a"
+        " linear field and the viscous term read a lattice within 0.3 % of their"
+        " continuum values; at 1.3 ((1.3/1.5)^d of the neighbours) both read 2.6 % low"
+        " (2.1 % in 3D), so water at rest carries that much extra pressure at depth and a"
+        " channel flow runs that much fast. The solid operator is the other way round:"
+        " the cantilever's period reads +4.5 % at 1.3 and +6.0 % at 1.5 (10 across)",
     )
     kernel: Literal["wendland_c2", "cubic_spline", "quintic_spline"] = Field(
         default="wendland_c2",
@@ -119,7 +128,8 @@ class Particles(CaseModel):
         """The smoothing length h [m]."""
         if self.smoothing_length is not None:
             return self.smoothing_length
-        return self.smoothing_ratio * self.spacing
+        ratio = FLUID_SMOOTHING_RATIO if self.smoothing_ratio is None else self.smoothing_ratio
+        return ratio * self.spacing
 
     @property
     def support_radius(self) -> float:
@@ -1388,6 +1398,11 @@ class Case(CaseModel):
                         )
                     )
                     break
+        if self.particles.smoothing_ratio is None:
+            solid = any(body.role == "solid" for body in self.bodies)
+            self.particles.smoothing_ratio = (
+                SOLID_SMOOTHING_RATIO if solid else FLUID_SMOOTHING_RATIO
+            )
         if self.domain.periodic is None:
             self.domain.periodic = [False] * dim
         elif len(self.domain.periodic) != dim:

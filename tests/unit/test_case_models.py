@@ -53,7 +53,7 @@ def test_defaults_are_filled():
     assert case.output.fields == ["velocity", "pressure", "density", "material"]
     assert case.output.format == "vtu"
     assert case.particles.kernel == "wendland_c2"
-    assert case.particles.smoothing_ratio == 1.3
+    assert case.particles.smoothing_ratio == 1.5
     assert case.time.cfl == 0.25
     assert case.checkpoint.keep == 2 and case.checkpoint.interval is None
     n = case.numerics
@@ -74,10 +74,46 @@ def test_defaults_are_filled():
 
 def test_smoothing_length():
     p = Particles(spacing=0.01)
-    assert p.h == pytest.approx(0.013)
-    assert p.support_radius == pytest.approx(0.026)
+    assert p.h == pytest.approx(0.015)
+    assert p.support_radius == pytest.approx(0.03)
     assert Particles(spacing=0.01, smoothing_length=0.02).h == 0.02
-    assert Particles(spacing=0.01, kernel="quintic_spline").support_radius == pytest.approx(0.039)
+    assert Particles(spacing=0.01, kernel="quintic_spline").support_radius == pytest.approx(0.045)
+
+
+@pytest.mark.parametrize(
+    ("solid", "given", "expected"), [(False, None, 1.5), (True, None, 1.3), (True, 1.5, 1.5)]
+)
+def test_default_smoothing_ratio_follows_the_bodies(solid, given, expected):
+    """h = 1.5 dx by default, 1.3 dx in a case with solid bodies (the measured optimum of
+    each operator; models.Particles), a given ratio either way."""
+    box = {"type": "box", "min": [0.0, 0.0], "max": [0.5, 0.5]}
+    water = {"type": "fluid", "density": 1000.0, "viscosity": 1e-3, "sound_speed": 20.0}
+    materials = {"water": water}
+    bodies = [{"name": "w", "role": "fluid", "material": "water", "shape": box}]
+    if solid:
+        materials["steel"] = {
+            "type": "solid",
+            "density": 7850.0,
+            "youngs_modulus": 2e11,
+            "poisson_ratio": 0.3,
+        }
+        solid_box = {"type": "box", "min": [0.6, 0.0], "max": [1.0, 0.5]}
+        bodies.append({"name": "s", "role": "solid", "material": "steel", "shape": solid_box})
+    particles = {"spacing": 0.1} if given is None else {"spacing": 0.1, "smoothing_ratio": given}
+    case = case_from_dict(
+        {
+            "name": "ratio",
+            "dimensions": 2,
+            "domain": {"min": [-1.0, -1.0], "max": [2.0, 2.0]},
+            "particles": particles,
+            "materials": materials,
+            "bodies": bodies,
+            "time": {"end": 1.0},
+            "output": {"interval": 0.1},
+        }
+    )
+    assert case.particles.smoothing_ratio == expected
+    assert case.particles.h == pytest.approx(expected * 0.1)
 
 
 def test_sound_speed():

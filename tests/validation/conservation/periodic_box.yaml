@@ -13,7 +13,6 @@ domain:
   periodic: [true, true]
 particles:
   spacing: 0.05
-  smoothing_ratio: 1.3
   kernel: wendland_c2
 materials:
   fluid:

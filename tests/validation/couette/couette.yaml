@@ -6,7 +6,7 @@
 #   diffusion. The moving plate travels 1.25e-5 m (a quarter spacing) by t = 0.5 s.
 # Resolution: spacing 5e-5 (20 particles across the gap, default suite), 2.5e-5 (40,
 #   validate.py).
-# Kernel: Wendland C2 at h = 1.5 dx with the default (Morris) viscous term, as the
+# Kernel: the defaults (Wendland C2 at h = 1.5 dx, Morris' viscous term), as the
 #   Poiseuille validation (its header says why). Measured, worst error / v_max: 0.29 %
 #   at 20 across, 0.34 % at 40 (0.85 % at 20 across and h = 1.3 dx).
 # Expected runtime: about 5 s (20), about a minute (40), to t = 0.5 s.
@@ -20,7 +20,6 @@ domain:
   periodic: [true, false]
 particles:
   spacing: 5.0e-5
-  smoothing_ratio: 1.5         # see the kernel note in the header
 materials:
   water:
     type: fluid

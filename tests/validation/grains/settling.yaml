@@ -3,8 +3,8 @@
 #   reaches the Schiller-Naumann terminal velocity 0.14607 m/s (Re 145.5) within 5 %.
 # The grain is unresolved (d / dx = 1/4 and 1/3): it feels the fluid through the drag
 #   of the sampled velocity and the buoyancy of the sampled pressure gradient, and the
-#   fluid takes the reaction (physics/dispersed.py). h = 1.5 dx as in the hydrostatic
-#   tank (at 1.3 dx the column at rest holds a pressure gradient 2 % above rho g).
+#   fluid takes the reaction (physics/dispersed.py). h = 1.5 dx (the default) as in the
+#   hydrostatic tank (at 1.3 dx the column at rest holds a pressure gradient 2 % above rho g).
 # Softened grain (E = 1e7 Pa): the grain touches nothing, the stiffness only sets its
 #   sub-step.
 # Resolution: spacing 0.004 (default suite) and 0.003; expected runtime about 20 s and 1 min.
@@ -16,7 +16,6 @@ domain:
   max: [0.06, 0.06, 0.1]
 particles:
   spacing: 0.004
-  smoothing_ratio: 1.5
 gravity: [0.0, 0.0, -9.81]
 materials:
   water: {type: fluid, density: 998.2, viscosity: 1.002e-3, sound_speed: 10.0}

@@ -4,7 +4,7 @@
 #   c0 = 10 sqrt(g H), gravity ramped in over 1.0, run to t = 3.0; the pressure is the
 #   probe's mean over t in (2, 3], since the column still rings acoustically (period
 #   about 4 H / c0 = 0.38) after the ramp.
-# Smoothing length h = 1.5 dx, not the usual 1.3: on a square lattice the Wendland C2
+# Smoothing length h = 1.5 dx (the default; 1.3 before session 11): on a square lattice the Wendland C2
 #   gradient reads a linear field at M = 0.974 of its slope at 1.3 dx (2D; 0.979 in 3D)
 #   and within 0.3 % of it at 1.5 dx (tests/unit/test_kernels.py). A column at rest
 #   balances gravity with the discrete gradient, so its pressure gradient is rho g / M:
@@ -23,7 +23,6 @@ domain:
   max: [1.2, 0.7, 1.2]
 particles:
   spacing: 0.05
-  smoothing_ratio: 1.5     # see the header
   kernel: wendland_c2
 gravity: [0.0, 0.0, -1.0]
 materials:

@@ -4,9 +4,8 @@
 # of its bottom. At rest the tendon holds buoyancy minus weight,
 # (rho_w - rho_b) g V = 500 x 9.81 x 0.04 = 196.2 N per metre, less the rope's small
 # net buoyancy.
-# Scheme: the defaults but particles.smoothing_ratio 1.5, as the hydrostatic tanks
-#   (tests/validation/hydrostatic): this is a static load, and at the default h = 1.3 dx
-#   the SPH gradient of Wendland C2 reads a linear field 2.6 % low on a lattice, so the
+# Scheme: the defaults (h = 1.5 dx). This is a static load, and at h = 1.3 dx (the
+#   default before session 11) the SPH gradient of Wendland C2 reads a linear field 2.6 % low on a lattice, so the
 #   water at rest holds that much extra pressure and the tendon reads +2.3 % at dx 0.02
 #   (200.79 N) and +1.2 % at dx 0.01 (198.54 N); at 1.5 dx, +0.008 % and +0.36 %.
 # Resolution: spacing 0.02 (default suite), 0.01 in scripts/validate.py; to t = 2 s.
@@ -17,7 +16,6 @@ domain:
   max: [1.1, 1.3]
 particles:
   spacing: 0.02
-  smoothing_ratio: 1.5         # see the header
 gravity: [0.0, -9.81]
 materials:
   water: {type: fluid, density: 1000.0, viscosity: 1.0e-3, sound_speed: 40.0}

@@ -81,5 +81,6 @@ def test_water_thrown_in_a_closed_stl_container_stays_inside(tmp_path, method):
     assert len(sim.state.fluid) == n0 and sim.state.counters["left_domain"] == 0
     # every particle strictly inside the container surface at every sample time
     assert worst < 0.0, f"a fluid particle reached {worst:.4f} m outside the container"
-    # the throw reached the corner: the water did hit the walls
-    assert sim.state.fluid["x"].max() > SIDE - 0.02
+    # the throw reached the corner: the water came within the wall particles' reach
+    # (one kernel support; dynamic particles hold it 2.3 dx off at h = 1.5 dx)
+    assert sim.state.fluid["x"].max() > SIDE - case.particles.support_radius

@@ -14,10 +14,11 @@ the outlet (t ~ 0.45 s) the channel holds a fixed length of water: from t = 0.7 
 the particle count averages within 2 % of (0.45 m x 0.1 m) / dx^2 = 450 and every
 sample is within one layer (H / dx = 10 particles) of that, the outflow rate equals the
 inflow rate rho u H = 100 kg/s/m within 2 %, and at every sample the mass in the domain
-is the inflow minus the outflow to round-off (nothing else leaves). The count of a
-lattice moving between two planes steps by whole layers as they enter and leave, and
-the samples, every 0.05 s (five layer periods), catch it at one phase: 450 at most
-samples and 440 at two with h = 1.5 dx, where 2 % is 9 particles, less than a layer.
+is the inflow minus the outflow to round-off (nothing else leaves). The count and the
+outflow of a lattice moving between two planes step by whole layers as they enter and
+leave, so the samples, every 0.0125 s (1.25 layer periods), see the layers at four
+phases. Every 0.05 s (five periods) they saw one phase: with h = 1.5 dx 440 at two
+samples (2 % is 9 particles, less than a layer) and an outflow rate 2.2 % high.
 """
 
 import numpy as np
@@ -72,7 +73,7 @@ def test_channel_with_inlet_and_outlet_reaches_a_steady_count(kind):
     ctx = probe_context(case, build_config(case))
     st = sim.state
     rows = []
-    for t in np.arange(0.05, case.time.end + 1e-9, 0.05):
+    for t in np.arange(0.0125, case.time.end + 1e-9, 0.0125):
         sim.run(float(t))
         mass, _, count, inflow, outflow = evaluate_probe(
             case.probes[0], snapshot_from_state(st), ctx
@@ -85,13 +86,13 @@ def test_channel_with_inlet_and_outlet_reaches_a_steady_count(kind):
     assert c["outlet.drain"] == c["outflow"] > 0
     assert c["outlet.drain.mass"] == c["outflow_mass"] == c["outflow_mass.water"]
     steady = rows[:, 0] >= 0.7
-    expected = (X_OUT - X_IN) * H / DX**2
+    expected = round((X_OUT - X_IN) * H / DX**2)  # 450 lattice points
     print(
         f"{kind}: particles {rows[steady, 1].min():.0f}..{rows[steady, 1].max():.0f} "
         f"(expected {expected:.0f}); removed {c['outflow']}"
     )
     assert abs(rows[steady, 1].mean() - expected) <= 0.02 * expected
-    assert np.all(np.abs(rows[steady, 1] - expected) <= H / DX)
+    assert np.all(np.abs(rows[steady, 1] - expected) <= round(H / DX))  # one layer
     rate = np.polyfit(rows[steady, 0], rows[steady, 2], 1)[0]
     print(f"{kind}: outflow {rate:.2f} kg/s/m vs rho u H = {RHO * U * H:.2f}")
     assert rate == pytest.approx(RHO * U * H, rel=0.02)

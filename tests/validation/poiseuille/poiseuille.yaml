@@ -6,10 +6,9 @@
 #   0.125 h^2 / nu sets dt anyway. No artificial viscosity, no density diffusion.
 # Resolution: spacing 5e-5 (20 particles across the gap, default suite), 2.5e-5 (40,
 #   validate.py).
-# Kernel: Wendland C2 (the default) at h = 1.5 dx, the smoothing ratio the accurate-
-#   defaults issue proposes, with the default viscous term (Morris et al. 1997,
-#   numerics.viscous_term: morris). That term reads the lattice's second moment of
-#   grad W, -sum y^2 F: 0.974 of its continuum value at the default h = 1.3 dx, 0.997 at
+# Kernel: the defaults, Wendland C2 at h = 1.5 dx, with the default viscous term (Morris
+#   et al. 1997, numerics.viscous_term: morris). That term reads the lattice's second
+#   moment of grad W, -sum y^2 F: 0.974 of its continuum value at h = 1.3 dx, 0.997 at
 #   1.5 dx (tests/unit/test_fluid_terms.py), and the steady velocity scales with its
 #   inverse. Measured, worst error / v_max at 20 across: 2.4 % at 1.3 dx (a miss),
 #   0.21 % at 1.5 dx (0.19 % at 40). Cleary's central term (viscous_term: cleary) reads
@@ -27,7 +26,6 @@ domain:
   periodic: [true, false]
 particles:
   spacing: 5.0e-5
-  smoothing_ratio: 1.5         # see the kernel note in the header
 gravity: [2.0e-4, 0.0]        # the driving body force F
 materials:
   water:

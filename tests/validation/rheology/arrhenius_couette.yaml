@@ -10,7 +10,7 @@
 #   (alpha = 1e-10 m^2/s: the conduction step limit stays far above the viscous one).
 # Periodic in x; sound speed 100 V; no artificial viscosity, no density diffusion.
 # Resolution: spacing 5e-5 (20 particles across, default suite), 2.5e-5 (40, validate.py).
-# Kernel: Wendland C2 at h = 1.5 dx with the default (Morris) viscous term, as the
+# Kernel: the defaults (Wendland C2 at h = 1.5 dx, Morris' viscous term), as the
 #   Poiseuille validation (its header says why). Measured at 20 across: 0.16 % of V.
 # Expected runtime: about 10 s (20 across), a few minutes (40), to t = 1 s.
 # Look at: velocity, temperature and viscosity against y.
@@ -23,7 +23,6 @@ domain:
   periodic: [true, false]
 particles:
   spacing: 5.0e-5
-  smoothing_ratio: 1.5         # see the kernel note in the header
 gravity: [0.0, 0.0]
 materials:
   oil:

@@ -16,7 +16,7 @@
 # Periodic in x; sound speed 2.5e-3 m/s (Mach 0.006); no artificial viscosity, no
 #   density diffusion.
 # Resolution: spacing 5e-5 (20 particles across, default suite), 2.5e-5 (40, validate.py).
-# Kernel: Wendland C2 at h = 1.5 dx with the default (Morris) viscous term, as the
+# Kernel: the defaults (Wendland C2 at h = 1.5 dx, Morris' viscous term), as the
 #   Poiseuille validation (its header says why).
 # Expected runtime: about a minute (20 across), about 11 minutes (40), to t = 0.6 s, on
 #   one core (measured 45 s and 637 s).
@@ -30,7 +30,6 @@ domain:
   periodic: [true, false]
 particles:
   spacing: 5.0e-5
-  smoothing_ratio: 1.5         # see the kernel note in the header
 gravity: [2.0e-4, 0.0]
 materials:
   slurry:

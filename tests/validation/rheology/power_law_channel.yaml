@@ -10,7 +10,7 @@
 #   |y - H| < 0.2 H, and the profile is compared outside that core.
 # Periodic in x; sound speed 100 u_max; no artificial viscosity, no density diffusion.
 # Resolution: spacing 5e-5 (20 particles across, default suite), 2.5e-5 (40, validate.py).
-# Kernel: Wendland C2 at h = 1.5 dx with the default (Morris) viscous term, as the
+# Kernel: the defaults (Wendland C2 at h = 1.5 dx, Morris' viscous term), as the
 #   Poiseuille validation (its header says why). Measured at 20 across: 1.3 % of u_max
 #   (4.4 % with Morris' term and the quintic spline at h = 2 dx); n = 1.5 at 40 across:
 #   0.74 %.
@@ -25,7 +25,6 @@ domain:
   periodic: [true, false]
 particles:
   spacing: 5.0e-5
-  smoothing_ratio: 1.5         # see the kernel note in the header
 gravity: [3.0e-4, 0.0]
 materials:
   paste:

@@ -18,7 +18,7 @@ name: cantilever
 description: Oscillating cantilever plate, Gray et al. (2001), V_f = 0.01
 dimensions: 2
 domain: {min: [-0.06, -0.1], max: [0.23, 0.12]}
-particles: {spacing: 0.002, smoothing_ratio: 1.3, kernel: wendland_c2}
+particles: {spacing: 0.002}
 gravity: [0.0, 0.0]
 materials:
   plate:

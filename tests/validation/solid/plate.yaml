@@ -14,7 +14,7 @@ name: plate_static
 description: Dry elastic plate clamped at its foot, for the static deflection
 dimensions: 2
 domain: {min: [-0.01, -0.03], max: [0.02, 0.11]}
-particles: {spacing: 0.00125, smoothing_ratio: 1.3, kernel: wendland_c2}
+particles: {spacing: 0.00125}
 gravity: [0.0, 0.0]
 materials:
   rubber:

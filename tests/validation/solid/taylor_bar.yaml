@@ -20,7 +20,7 @@ name: taylor_bar
 description: Taylor bar, copper at 227 m/s onto a rigid floor (SPHinXsys set-up)
 dimensions: 3
 domain: {min: [-0.012, -0.012, -0.004], max: [0.012, 0.012, 0.04]}
-particles: {spacing: 0.0004, smoothing_ratio: 1.3, kernel: wendland_c2}
+particles: {spacing: 0.0004}
 gravity: [0.0, 0.0, 0.0]
 materials:
   copper:

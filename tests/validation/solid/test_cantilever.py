@@ -1,8 +1,9 @@
 """Validation 1 of the solids issue (VALIDATION.md 7a): the oscillating cantilever
 plate of Gray et al. (2001) at V_f = 0.01 against the thin-plate period 0.25406 s,
-tolerance 5 % (issue 13), with the default scheme (h = 1.3 dx, Wendland C2,
-artificial stress epsilon = 0.3, n = 4, less its lattice mean; solid artificial
-viscosity 1).
+tolerance 5 % (issue 13), with the default scheme (h = 1.3 dx, the default of a case
+with solid bodies; Wendland C2, artificial stress epsilon = 0.3, n = 4, less its
+lattice mean; solid artificial viscosity 1). At h = 1.5 dx, the default without
+solids, the period reads +6.0 % at 10 across (+24.6 % at 5).
 
 Measured (dynamic runs, solid_bench.run_cantilever): +4.5 % at 10 particles across
 the plate (dx = 2 mm), +1.4 % at 20 (1 mm; scripts/validate.py), +18.0 % at 5 (4 mm;

@@ -7,10 +7,9 @@
 # Starts from the velocity field alone (uniform pressure, as issue 11 asks): the pressure
 #   field builds up in the first acoustic periods (L / c0 = 0.1 s). No artificial
 #   viscosity.
-# Smoothing length h = 1.5 dx (Wendland C2, support 3 dx), the smoothing ratio the
-#   accurate-defaults issue proposes, with the default (Morris) viscous term: at the
-#   default 1.3 dx (about 21 neighbours) the vortex mode decays too fast and does not
-#   converge with resolution. Measured E_k decay-rate errors (shifting 6):
+# Smoothing length: the default h = 1.5 dx (Wendland C2, support 3 dx), with the default
+#   (Morris) viscous term: at 1.3 dx (about 21 neighbours) the vortex mode decays too
+#   fast and does not converge with resolution. Measured E_k decay-rate errors (shifting 6):
 #     Morris term, no initial pressure: nx = 50 to t = 1 +0.29 % at 1.5 dx (+10.7 % at
 #       1.3 dx from the exact pressure); nx = 100 to t = 2 -0.41 % (-0.49 % from the
 #       exact pressure)
@@ -28,7 +27,6 @@ domain:
   periodic: [true, true]
 particles:
   spacing: 0.02
-  smoothing_ratio: 1.5        # see the header
   kernel: wendland_c2
 materials:
   fluid:
