@@ -17,8 +17,6 @@ domain:
   max: [0.15, 0.15]
 particles:
   spacing: 0.005
-  smoothing_ratio: 1.3
-  kernel: wendland_c2
 materials:
   liquid:
     type: fluid
