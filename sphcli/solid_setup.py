@@ -146,7 +146,7 @@ class HeldMotion:
     dim: int
 
     def __call__(self, x0: np.ndarray, t: float) -> tuple[np.ndarray, np.ndarray]:
-        x, v, _ = move_particles(x0, self.motion, t, self.dim)
+        x, v, _, _ = move_particles(x0, self.motion, t, self.dim)
         return x, v
 
 

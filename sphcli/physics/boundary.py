@@ -73,6 +73,12 @@ behind it,
     v_k = v_w - (d_k / d_a) (v_a - v_w),   so   v_a - v_k = beta (v_a - v_w),
     beta = 1 + d_k / max(d_a, r0 / 2),
 
+with v_w the wall's velocity at its surface in front of k: v_k + d_k Omega x n_k for a
+wall turning at Omega (``DV_DN``; Morris' term, physics/fluid.py). On a turning wall
+the particle's own velocity is that of a point d_k behind the surface, and with it a
+liquid spun up in a drum turned 3.5 % faster than the drum (0.32 % with v_w; Cleary's
+central term, along r_ak, does not see it: (Omega x r_ak) . r_ak = 0, and keeps v_k),
+
 which continues a linear velocity profile through the wall exactly, so the discrete
 shear stress is that of a no-slip surface at the wall and not half a spacing behind it
 (the floor on d_a, a quarter spacing, keeps beta bounded for a particle pressed onto
@@ -178,8 +184,9 @@ def fluid_wall_pair(
     ``wall_reaction`` so the fluid's accelerations and the wall's reaction stay equal.
 
     Returns (C, w psi, rho_k', M): the fluid particle a gets -m_k C grad_a W_ak
-    + m_k M F_ak (v_a - v_w), where C holds the pressure (dynamic particles), artificial
-    viscosity and Cleary's no-slip viscosity, M Morris' no-slip viscosity when
+    + m_k M F_ak (v_a - v_w), v_w the wall's velocity at its surface (``DV_DN``), where
+    C holds the pressure (dynamic particles), artificial viscosity and Cleary's no-slip
+    viscosity, M Morris' no-slip viscosity when
     ``morris`` (physics/fluid.py; 0 otherwise), and a wall-force particle adds
     w psi(s_ak) n_k to the kernel-weighted mean of the module docstring. rho_k' is the
     wall density the pair uses (its own for dynamic particles, the fluid's for
@@ -425,13 +432,13 @@ def fluid_wall_rates(
     get wall work (in cell order the particles near walls bunch in a few index ranges).
 
     Tuples: ``fluid`` = (x, v, rho, P/rho^2, material); ``wall`` = (x, v, rho, P/rho^2,
-    mass, slip, method, normal, depth, back); ``cells`` = (cell_start, cell_order of the
+    mass, slip, method, normal, depth, back, dv_dn); ``cells`` = (cell_start, cell_order of the
     walls, the ``near`` fluid indices, cell_of of the fluid); ``wall_consts`` = (r0,
     D); ``mats`` = (c_s, mu) per material; ``scheme`` as for fluid_fluid_rates;
     ``out`` = (drho, acc, wall_weight); ``shift_out`` = (grad_c, kernel_sum).
     """
     x, v, rho, p_over_rho2, material = fluid
-    xw, vw, rhow, p_over_rho2_w, massw, slip, method, normal, depth, back = wall
+    xw, vw, rhow, p_over_rho2_w, massw, slip, method, normal, depth, back, dv_dn = wall
     wcell_start, wcell_order, near, cell_of = cells
     ncell, period, offsets = grid
     kernel, h, norm, support = kern
@@ -535,10 +542,13 @@ def fluid_wall_rates(
                         fy += side * wpsi * normal[k, 1]
                         fz += side * wpsi * nz
                     g = mk * coef * f
+                    # Morris' term against the wall's velocity at its surface
                     mv = mk * along * f
-                    ax += mv * ux - g * rx
-                    ay += mv * uy - g * ry
-                    az += mv * uz - g * rz
+                    sd = side * depth_k
+                    ax += mv * (ux - sd * dv_dn[k, 0]) - g * rx
+                    ay += mv * (uy - sd * dv_dn[k, 1]) - g * ry
+                    if three:
+                        az += mv * (uz - sd * dv_dn[k, 2]) - g * rz
                     if shift_out is not None:
                         vk = mk / rhok
                         ks += vk * w
@@ -600,7 +610,7 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
     of the walls, cell_start and cell_order of the fluid); the rest as in
     fluid_wall_rates (``mu``: the per-particle viscosity, or None).
     """
-    xw, vw, rhow, p_over_rho2_w, massw, slip, method, normal, depth, back = wall
+    xw, vw, rhow, p_over_rho2_w, massw, slip, method, normal, depth, back, dv_dn = wall
     x, v, rho, p_over_rho2, mass, material, wall_weight = fluid
     cell_of_w, fcell_start, fcell_order = cells
     ncell, period, offsets = grid
@@ -684,9 +694,11 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
                         fz -= share * nz
                     g = mass[i] * mk * coef * f
                     mv = mass[i] * mk * along * f
-                    fx += g * rx - mv * ux
-                    fy += g * ry - mv * uy
-                    fz += g * rz - mv * uz
+                    sd = side * depth_k
+                    fx += g * rx - mv * (ux - sd * dv_dn[k, 0])
+                    fy += g * ry - mv * (uy - sd * dv_dn[k, 1])
+                    if three:
+                        fz += g * rz - mv * (uz - sd * dv_dn[k, 2])
         force[k, 0] = fx
         force[k, 1] = fy
         if three:
@@ -695,6 +707,10 @@ def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, schem
 
 #: the density a wall particle's continuity integrates (its rate is ``drho``)
 RHO_CONTINUITY = FieldSpec("rho_continuity", unit="kg/m^3", rate="drho")
+#: the rate of change of the wall's velocity along the particle's normal, Omega x n
+#: (zero for walls that do not turn): the wall's velocity at the surface in front of
+#: a particle at depth d is v + d Omega x n (solver/motion.py, physics/rigid.py set it)
+DV_DN = FieldSpec("dv_dn", vector=True, unit="1/s")
 #: fields of the wall set (x0: reference position for prescribed motion; back: depth
 #: behind the far surface of a thin wall, 0 for one-sided particles)
 WALL_FIELDS = (
@@ -704,6 +720,7 @@ WALL_FIELDS = (
     FieldSpec("depth", unit="m"),
     FieldSpec("back", unit="m"),
     RHO_CONTINUITY,
+    DV_DN,
     FieldSpec("drho", unit="kg/m^3/s"),
     FieldSpec("p_over_rho2", unit="Pa m^6/kg^2"),
     FieldSpec("slip", dtype=np.int64),
@@ -734,6 +751,9 @@ class WallModule(PhysicsModule):
             # a checkpoint written before the field: the density was the integrated one
             wall.add_field(RHO_CONTINUITY)
             wall["rho_continuity"][:] = wall["rho"]
+        if "dv_dn" not in wall.arrays:
+            # a checkpoint written before the field; moving walls set it before each use
+            wall.add_field(DV_DN)
         #: the ghost nodes' tuple of ``mdbc_wall_density`` (kept while walls stay put)
         self.ghosts = None
         #: the work array of ``mdbc_wall_density``'s moment systems
@@ -843,6 +863,7 @@ class WallModule(PhysicsModule):
             wall["normal"],
             wall["depth"],
             wall["back"],
+            wall["dv_dn"],
         )
 
     def _consts(self, sim):

@@ -77,6 +77,7 @@ from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import PhysicsModule
 from sphcli.physics.mooring import MOORING_TENSIONS
 from sphcli.physics.pairs import cell_coords, neighbour_row
+from sphcli.solver.motion import spin
 
 #: columns of a body's row in ``state.extra["rigid"]``
 POSITION = slice(0, 3)
@@ -476,7 +477,9 @@ class RigidModule(PhysicsModule):
             row[OMEGA] = w
             wall["x"][members] = (row[POSITION] + arm)[:, :dim]
             wall["v"][members] = (row[VELOCITY] + np.cross(w, arm))[:, :dim]
-            wall["normal"][members] = wall["normal0"][members] @ rot[:dim, :dim].T
+            normal = wall["normal0"][members] @ rot[:dim, :dim].T
+            wall["normal"][members] = normal
+            wall["dv_dn"][members] = spin(w, normal, dim)
 
     def arms(self, state) -> list[np.ndarray]:
         """x_k - c of every body's particles (3 components)."""
@@ -561,6 +564,7 @@ class RigidModule(PhysicsModule):
                 wall["normal"][idx],
                 depth,
                 back,
+                wall["dv_dn"][idx],
             ),
             (
                 fluid["x"],

@@ -586,7 +586,7 @@ def table_pose(motion: WallMotion, tau: float, active: bool):
 # ---------------------------------------------------------------------------- motion
 
 
-def _spin(omega: np.ndarray, rel: np.ndarray, dim: int) -> np.ndarray:
+def spin(omega: np.ndarray, rel: np.ndarray, dim: int) -> np.ndarray:
     """omega x rel for points ``rel`` (n, dim); in 2D only omega_z counts."""
     if dim == 2:
         return omega[2] * np.stack([-rel[:, 1], rel[:, 0]], axis=1)
@@ -594,13 +594,15 @@ def _spin(omega: np.ndarray, rel: np.ndarray, dim: int) -> np.ndarray:
 
 
 def move_particles(x0: np.ndarray, motion: WallMotion, t: float, dim: int):
-    """(x, v, R) of points with reference positions ``x0`` (n, dim) under ``motion`` at
-    time ``t`` (the formulas of the module docstring); R is the rotation (dim x dim)
-    that turns their normals, or None for a motion without rotation."""
+    """(x, v, R, Omega) of points with reference positions ``x0`` (n, dim) under
+    ``motion`` at time ``t`` (the formulas of the module docstring); R is the rotation
+    (dim x dim) that turns their normals and Omega (3,) the angular velocity [rad/s],
+    both None for a motion without rotation."""
     active = motion.start <= t < motion.stop
     tc = min(max(t, motion.start), motion.stop)
     tau = tc - motion.start
     rot = None
+    spin_rate = None
     if motion.kind == "linear":
         disp = np.array([s.integral(tc) for s in motion.signals])
         x = x0 + disp
@@ -623,13 +625,15 @@ def move_particles(x0: np.ndarray, motion: WallMotion, t: float, dim: int):
         rel = (x0 - c) @ rot.T
         x = c + rel
         rate = omega(tc) if active else 0.0
-        v = _spin(rate * motion.axis / np.linalg.norm(motion.axis), rel, dim)
+        spin_rate = rate * motion.axis / np.linalg.norm(motion.axis)
+        v = spin(spin_rate, rel, dim)
     elif motion.kind == "table":
         p, p0, rel_rot, dp, w = table_pose(motion, tau, active)
         rot = rel_rot[:dim, :dim]
         rel = (x0 - p0) @ rot.T
         x = p + rel
-        v = dp + _spin(w, rel, dim)
+        spin_rate = w
+        v = dp + spin(w, rel, dim)
     elif motion.kind == "ground":
         disp, vel = motion.signals[0](tau)
         x = x0 + disp
@@ -640,7 +644,8 @@ def move_particles(x0: np.ndarray, motion: WallMotion, t: float, dim: int):
         rot = _rotation_matrix(motion.axis, theta)[:dim, :dim]
         rel = (x0 - c) @ rot.T
         x = c + rel
-        v = _spin((rate if active else 0.0) * motion.axis, rel, dim)
+        spin_rate = (rate if active else 0.0) * motion.axis
+        v = spin(spin_rate, rel, dim)
     elif motion.kind == "wave_paddle":
         e = motion.vector[:dim]
         disp, speed = motion.signals[0].surface(tau)
@@ -648,17 +653,19 @@ def move_particles(x0: np.ndarray, motion: WallMotion, t: float, dim: int):
         v = np.broadcast_to((speed if active else 0.0) * e, x.shape)
     else:
         raise ValueError(f"unknown motion kind {motion.kind!r}")
-    return x, v, rot
+    return x, v, rot, spin_rate
 
 
 def apply_wall_motion(wall: ParticleSet, motions: list[WallMotion], t: float, dim: int) -> None:
-    """Set ``x`` and ``v`` (and ``normal`` where it turns) of the wall particles of
-    every moving body at time ``t``."""
+    """Set ``x`` and ``v`` (and ``normal`` and ``dv_dn`` = Omega x n where it turns) of
+    the wall particles of every moving body at time ``t``."""
     for motion in motions:
         sel = wall["body"] == motion.body
-        x, v, rot = move_particles(wall["x0"][sel], motion, t, dim)
+        x, v, rot, spin_rate = move_particles(wall["x0"][sel], motion, t, dim)
         if rot is not None:
-            wall["normal"][sel] = wall["normal0"][sel] @ rot.T
+            normal = wall["normal0"][sel] @ rot.T
+            wall["normal"][sel] = normal
+            wall["dv_dn"][sel] = spin(spin_rate, normal, dim)
         wall["x"][sel] = x
         wall["v"][sel] = v
 

@@ -85,8 +85,8 @@ def test_a_held_region_follows_its_ground_motion(tmp_path):
     assert np.allclose(v, [[300 * tau**2 / 2, -100 * tau**2 / 2]] * 2, rtol=1e-12)
     x, v = motion(x0, 0.001)  # before its start: at rest where it was built
     assert np.array_equal(x, x0) and not v.any()
-    x, v, rot = move_particles(x0, motion.motion, 0.05, 2)
-    assert rot is None and v.shape == x0.shape
+    x, v, rot, spin_rate = move_particles(x0, motion.motion, 0.05, 2)
+    assert rot is None and spin_rate is None and v.shape == x0.shape
 
 
 def test_a_ground_motion_not_from_zero_exits_2(tmp_path):

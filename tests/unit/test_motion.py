@@ -94,6 +94,28 @@ def test_table_2d_position_velocity_and_rotation():
     assert not v.any()
 
 
+@pytest.mark.parametrize("dim", [2, 3])
+def test_turning_wall_carries_its_surface_velocity(dim):
+    """dv_dn = Omega x n: v + d dv_dn is the rigid velocity at x + d n, the wall's
+    velocity at the surface a depth d in front of the particle (physics/boundary.py)."""
+    centre = [0.1, -0.2, 0.0][:dim]
+    motion = WallMotion(0, "rotation", signals=[TimeSignal(3.0, start=0.0, panel=1e-3)])
+    motion.center = np.array([0.1, -0.2, 0.0])
+    motion.axis = np.array([0.0, 0.0, 2.0])  # not unit: the rate is about its direction
+    wall = wall_set([[0.5, 0.5, 0.1][:dim], [0.3, 0.9, -0.2][:dim]])
+    x, v, n = state_at(wall, motion, 0.4)
+    depth = 0.01
+    surface = x + depth * n
+    rel = surface - centre
+    rigid = 3.0 * np.stack([-rel[:, 1], rel[:, 0]] + ([np.zeros(2)] if dim == 3 else []), 1)
+    np.testing.assert_allclose(v + depth * wall["dv_dn"], rigid, atol=1e-14)
+    still = wall_set([[0.5, 0.5, 0.1][:dim]])
+    state_at(
+        still, WallMotion(0, "linear", signals=[TimeSignal(1.0, start=0.0, panel=1e-3)] * dim), 0.4
+    )
+    assert not still["dv_dn"].any()
+
+
 def test_table_3d_velocity_is_the_derivative_of_the_position():
     times = np.array([0.0, 0.4, 1.0])
     pos = np.array([[0.0, 0.0, 0.0], [0.1, -0.2, 0.05], [0.3, 0.0, 0.1]])

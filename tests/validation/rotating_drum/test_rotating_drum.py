@@ -2,17 +2,9 @@
 spun at omega from rest turns as a solid body after spin-up; the fluid's angular
 velocity L / I within 3 % of omega. Also: no fluid particle leaves the drum.
 
-With the default viscous term (Morris') this is a strict xfail: the fluid turns 3.54 %
-faster than the drum (2.98 % at h = 1.3 dx), against +0.19 % with Cleary's term (0.15 %
-at 1.3 dx), which runs as its own case here. The no-slip wall term extrapolates
-v_a - v_k = beta (v_a - v_w) (physics/boundary.py) with v_w the wall particle's own
-velocity, which on a turning wall is the rigid velocity at the particle, a depth d_k
-behind the surface, not at the surface: for a fluid turning with the drum the
-relative velocity is then beta omega x r_ak where the rigid field's is omega x r_ak,
-and Morris' term, along v_ab, drags the fluid forward by the excess. Cleary's term,
-along r_ab, sees (omega x r_ak) . r_ak = 0. Taking beta out closes the drum (+0.36 %)
-but costs the channels (Poiseuille 11 %); the fix is the wall's velocity at the surface
-point, v_k + d_k (Omega x n_k), from each motion's angular velocity."""
+Both viscous terms: Morris' (the default) +0.32 %, Cleary's +0.19 % (h = 1.5 dx). With
+Morris' term against the wall particle's own velocity, a point behind the surface of the
+turning wall, the fluid turned 3.54 % faster than the drum (physics/boundary.py)."""
 
 import math
 from pathlib import Path
@@ -36,20 +28,7 @@ def fluid_angular_velocity(fluid) -> float:
     return float(moment / inertia)
 
 
-@pytest.mark.parametrize(
-    "viscous_term",
-    [
-        "cleary",
-        pytest.param(
-            "morris",
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="Morris' wall term takes the wall particle's velocity, not the"
-                " surface's: the fluid turns 3.54 % fast (module docstring)",
-            ),
-        ),
-    ],
-)
+@pytest.mark.parametrize("viscous_term", ["morris", "cleary"])
 def test_drum_spins_the_fluid_up_to_solid_body_rotation(viscous_term):
     case = load_case(CASE, overrides=[f"numerics.viscous_term={viscous_term}"])
     omega = case.bodies[1].motion.angular_velocity
