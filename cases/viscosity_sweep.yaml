@@ -5,8 +5,9 @@
 # Re = rho sqrt(g a) a / mu from about 1e5 down to about 1e2 (a = 0.114 m).
 # Shows: the front arrival time at x = 0.3 m (arrival_x0_3) and the front position at
 #   t = 0.2 s (front_at_0_2). Up to 0.1 Pa s (Re >= 1e3) the collapse is inertial and
-#   viscosity hardly moves the front (arrival about 0.166 s at this spacing); at 1 Pa s
-#   (Re about 1e2) it arrives about 3 % later and is about 3 % behind at t = 0.2 s.
+#   viscosity hardly moves the front (arrival about 0.165 s at this spacing); at 1 Pa s
+#   (Re about 1e2) it arrives about 3 % later and is about 4 % behind at t = 0.2 s
+#   (measured with the default Morris viscous term: 0.1643 to 0.1697 s, 0.370 to 0.356 m).
 # Run: sphcli sweep cases/viscosity_sweep.yaml --workers 2
 #      sphcli postprocess sweep runs/viscosity_sweep --x materials.water.viscosity --y arrival_x0_3
 # Expected runtime (2-core machine shared with other jobs, numba kernels already cached):
