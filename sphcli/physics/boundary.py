@@ -184,13 +184,12 @@ def fluid_wall_pair(
     ``wall_reaction`` so the fluid's accelerations and the wall's reaction stay equal.
 
     Returns (C, w psi, rho_k', M): the fluid particle a gets -m_k C grad_a W_ak
-    + m_k M F_ak (v_a - v_w), v_w the wall's velocity at its surface (``DV_DN``), where
-    C holds the pressure (dynamic particles), artificial viscosity and Cleary's no-slip
-    viscosity, M Morris' no-slip viscosity when
-    ``morris`` (physics/fluid.py; 0 otherwise), and a wall-force particle adds
-    w psi(s_ak) n_k to the kernel-weighted mean of the module docstring. rho_k' is the
-    wall density the pair uses (its own for dynamic particles, the fluid's for
-    wall-force ones). ``visc_a`` is 2 mu_a. ``ur`` is
+    + m_k M F_ak (v_a - v_w), v_w the wall's velocity at its surface (``DV_DN``). C
+    holds the pressure (dynamic particles), artificial viscosity and Cleary's no-slip
+    viscosity; M is Morris' no-slip viscosity when ``morris`` (physics/fluid.py; else
+    0); a wall-force particle adds w psi(s_ak) n_k to the kernel-weighted mean of the
+    module docstring. rho_k' is the wall density the pair uses (its own for dynamic
+    particles, the fluid's for wall-force ones). ``visc_a`` is 2 mu_a. ``ur`` is
     (v_a - v_k) . r_ak and ``ur_normal`` its wall-normal part ((v_a - v_k) . n_k)
     (r_ak . n_k): the artificial viscosity acts on that alone, so that it damps the
     approach to a wall but is no friction along it. On the full ur it held back the

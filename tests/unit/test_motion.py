@@ -109,11 +109,11 @@ def test_turning_wall_carries_its_surface_velocity(dim):
     rel = surface - centre
     rigid = 3.0 * np.stack([-rel[:, 1], rel[:, 0]] + ([np.zeros(2)] if dim == 3 else []), 1)
     np.testing.assert_allclose(v + depth * wall["dv_dn"], rigid, atol=1e-14)
-    still = wall_set([[0.5, 0.5, 0.1][:dim]])
-    state_at(
-        still, WallMotion(0, "linear", signals=[TimeSignal(1.0, start=0.0, panel=1e-3)] * dim), 0.4
-    )
-    assert not still["dv_dn"].any()
+    # |Omega x n| = 3 1/s (n is normal to the axis)
+    np.testing.assert_allclose(np.linalg.norm(wall["dv_dn"], axis=1), 3.0, rtol=1e-12)
+    motion.stop = 0.5  # held from then on: no longer turning
+    state_at(wall, motion, 0.6)
+    assert not wall["dv_dn"].any()
 
 
 def test_table_3d_velocity_is_the_derivative_of_the_position():
