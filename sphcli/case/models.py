@@ -1063,8 +1063,10 @@ class Numerics(CaseModel):
     )
     shifting: NonNegativeFloat = Field(
         default=0.0,
-        description="particle shifting coefficient A of Lind et al. (2012), 0 = off; "
-        "for long sheared flows without free surface, e.g. 2 [-]",
+        description="particle shifting coefficient A of Lind et al. (2012), 0 = off: each"
+        " step the fluid's particles move by -A h |v|_max dt grad C, along the surface at"
+        " a free surface (delta+-SPH, Sun et al. 2017) and not beside walls"
+        " (sphcli/physics/shifting.py); for long sheared flows, e.g. 6 [-]",
     )
     gravity_ramp: NonNegativeFloat = Field(
         default=0.0,

@@ -94,6 +94,7 @@ from sphcli.physics.fluid import tait_pressure
 from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import FieldSpec, PhysicsModule
 from sphcli.physics.pairs import cell_coords, neighbour_row, spread_index, spread_slots
+from sphcli.physics.shifting import NEAR_WALL
 from sphcli.solver.neighbours import CellList, wrap_periodic
 
 WALL_FORCE = 0
@@ -418,7 +419,8 @@ def fluid_wall_rates(
     axes, fluid, wall, cells, grid, kern, wall_consts, mats, scheme, out, shift_out, grad_v, mu
 ):
     """Fluid particles gather from wall particles; adds into ``drho`` and ``acc``
-    (and, when ``shifting``, the wall's share of ``grad_c`` and ``kernel_sum``), and
+    (and, when ``shifting``, the wall's share of ``kernel_sum`` and ``grad_gamma``, and
+    the NEAR_WALL bit of ``near_surface``), and
     stores sum_k W_ak over wall-force particles in ``wall_weight`` (for wall_reaction).
 
     ``method[k]`` is WALL_FORCE, DYNAMIC_PARTICLES or MDBC (module docstring) and ``slip[k]``
@@ -434,7 +436,8 @@ def fluid_wall_rates(
     mass, slip, method, normal, depth, back, dv_dn); ``cells`` = (cell_start, cell_order of the
     walls, the ``near`` fluid indices, cell_of of the fluid); ``wall_consts`` = (r0,
     D); ``mats`` = (c_s, mu) per material; ``scheme`` as for fluid_fluid_rates;
-    ``out`` = (drho, acc, wall_weight); ``shift_out`` = (grad_c, kernel_sum).
+    ``out`` = (drho, acc, wall_weight); ``shift_out`` = (grad_gamma, kernel_sum,
+    near_surface).
     """
     x, v, rho, p_over_rho2, material = fluid
     xw, vw, rhow, p_over_rho2_w, massw, slip, method, normal, depth, back, dv_dn = wall
@@ -446,7 +449,8 @@ def fluid_wall_rates(
     xi, eta2, alpha, morris = scheme[0], scheme[1], scheme[2], scheme[5]
     drho, acc, wall_weight = out
     if shift_out is not None:
-        grad_c, kernel_sum = shift_out  # outside prange (physics/pairs.py)
+        # outside prange (physics/pairs.py)
+        grad_gamma, kernel_sum, near_surface = shift_out
     three = len(axes) == 3
     support2 = support * support
     inv_h = 1.0 / h
@@ -475,9 +479,9 @@ def fluid_wall_rates(
         az = 0.0
         wsum = 0.0
         ks = 0.0
-        gcx = 0.0
-        gcy = 0.0
-        gcz = 0.0
+        gnx = 0.0
+        gny = 0.0
+        gnz = 0.0
         fx = 0.0
         fy = 0.0
         fz = 0.0
@@ -549,11 +553,12 @@ def fluid_wall_rates(
                     if three:
                         az += mv * (uz - sd * dv_dn[k, 2]) - g * rz
                     if shift_out is not None:
+                        # the wall's share of Gamma and its gradient
                         vk = mk / rhok
                         ks += vk * w
-                        gcx += vk * f * rx
-                        gcy += vk * f * ry
-                        gcz += vk * f * rz
+                        gnx += vk * f * rx
+                        gny += vk * f * ry
+                        gnz += vk * f * rz
                     if grad_v is not None and slip[k] == 0:
                         # v_k - v_a = -beta (v_a - v_w), u = v_a - v_w
                         vb = -(1.0 + depth_k / max(dist, 0.5 * r0)) * mk / rhok * f
@@ -577,12 +582,14 @@ def fluid_wall_rates(
                 grad_v[i, 2, 0] += g20
                 grad_v[i, 2, 1] += g21
                 grad_v[i, 2, 2] += g22
-        if shift_out is not None:
+        if shift_out is not None and ks > 0.0:
+            # a wall particle within the support: shifting leaves this one in place
+            near_surface[i] |= NEAR_WALL
             kernel_sum[i] += ks
-            grad_c[i, 0] += gcx
-            grad_c[i, 1] += gcy
+            grad_gamma[i, 0] += gnx
+            grad_gamma[i, 1] += gny
             if three:
-                grad_c[i, 2] += gcz
+                grad_gamma[i, 2] += gnz
         wall_weight[i] = wsum
         if wsum > 0.0:
             ax += fx / wsum
@@ -807,7 +814,7 @@ class WallModule(PhysicsModule):
             fluid["drho"],
             fluid["acc"],
             fluid["wall_weight"],
-            shifting[:2] if shifting is not None else None,
+            shifting[1:3] + shifting[4:] if shifting is not None else None,
             fm.velocity_gradient(fluid),
         )
 
@@ -876,7 +883,8 @@ class WallModule(PhysicsModule):
         self, sim, p_over_rho2, p_over_rho2_w, drho, acc, wall_weight, shift_out, grad_v
     ) -> None:
         """fluid_wall_rates on the current cell lists, into the given arrays;
-        ``shift_out`` = (grad_c, kernel_sum) and ``grad_v`` or None (fluid_wall_rates)."""
+        ``shift_out`` = (grad_gamma, kernel_sum, near_surface) and ``grad_v``,
+        or None (fluid_wall_rates)."""
         cfg = sim.config
         fluid = sim.state.fluid
         wall = sim.state.wall

@@ -75,8 +75,13 @@ from numba import njit, prange
 from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import FieldSpec, PhysicsModule
 from sphcli.physics.pairs import cell_coords, neighbour_row
-from sphcli.physics.shifting import SURFACE_KERNEL_SUM, apply_shifting, shifting_coefficient
+from sphcli.physics.shifting import (
+    SHIFTING_FIELDS,
+    apply_shifting,
+    shifting_coefficient,
+)
 from sphcli.physics.timestep import max_norms, stable_dt_limit
+from sphcli.solver.inlets import in_buffers
 
 
 def viscous_xi(dim: int) -> float:
@@ -120,10 +125,12 @@ def fluid_fluid_rates(
     Optional parts, each None when off (numba then compiles the pass without them, so
     a physics that is off costs nothing; physics/pairs.py):
     - ``grad_v``: filled with (grad v_a)_kl = sum_b V_b (v_b - v_a)_k (grad_a W_ab)_l
-      (viscosity laws, shifting);
-    - ``shift_out`` = (grad_c, kernel_sum, grad_rho): the shifting gradient
-      sum_b V_b [1 + 0.2 (W_ab / W(spacing))^4] grad_a W_ab, the kernel sum
-      sum_b V_b W_ab (self included) and grad rho_a like grad v (physics/shifting.py);
+      (viscosity laws);
+    - ``shift_out`` = (grad_c, grad_gamma, kernel_sum, free_surface, near_surface): the
+      shifting gradient sum_b V_b [1 + 0.2 (W_ab / W(spacing))^4] grad_a W_ab, the
+      kernel sum's gradient sum_b V_b grad_a W_ab, the kernel sum sum_b V_b W_ab (self
+      included), and near_surface_a = 1 where a neighbour was at the free surface at
+      the last step (free_surface_b, physics/shifting.py);
     - ``mu``: per-particle viscosity (viscosity laws, physics/rheology.py); the pair
       viscosity is then 4 mu_a mu_b / (mu_a + mu_b) of the particles' own;
     - ``heat`` = (T, k, phi) per particle and ``dH``: the fluid-fluid conduction of
@@ -143,7 +150,7 @@ def fluid_fluid_rates(
     if shift_out is not None:
         # unpacked here, not inside prange: arrays unpacked from a tuple inside the
         # parallel loop lose their writes (numba 0.68; physics/pairs.py)
-        grad_c, kernel_sum, grad_rho = shift_out
+        grad_c, grad_gamma, kernel_sum, free_surface, near_surface = shift_out
     n = x.shape[0]
     three = len(axes) == 3
     support2 = support * support
@@ -157,6 +164,7 @@ def fluid_fluid_rates(
         kirchhoff = heat[2].shape[0] > 0
     inv_h = 1.0 / h
     w_dx, _ = kernel_wf(kernel, spacing / h, norm, h)
+    inv_w_dx = 1.0 / w_dx
     for i in prange(n):
         cx, cy, cz = cell_coords(cell_of[i], ncell)
         mi = material[i]
@@ -192,9 +200,10 @@ def fluid_fluid_rates(
         gcx = 0.0
         gcy = 0.0
         gcz = 0.0
-        grx = 0.0
-        gry = 0.0
-        grz = 0.0
+        gnx = 0.0
+        gny = 0.0
+        gnz = 0.0
+        near = 0
         g00 = 0.0
         g01 = 0.0
         g02 = 0.0
@@ -241,27 +250,28 @@ def fluid_fluid_rates(
                         gx = vj * f * rx
                         gy = vj * f * ry
                         gz = vj * f * rz
-                        # ux = v_a - v_b, so v_b - v_a = -u
-                        g00 -= ux * gx
-                        g01 -= ux * gy
-                        g02 -= ux * gz
-                        g10 -= uy * gx
-                        g11 -= uy * gy
-                        g12 -= uy * gz
-                        g20 -= uz * gx
-                        g21 -= uz * gy
-                        g22 -= uz * gz
+                        if grad_v is not None:
+                            # ux = v_a - v_b, so v_b - v_a = -u
+                            g00 -= ux * gx
+                            g01 -= ux * gy
+                            g02 -= ux * gz
+                            g10 -= uy * gx
+                            g11 -= uy * gy
+                            g12 -= uy * gz
+                            g20 -= uz * gx
+                            g21 -= uz * gy
+                            g22 -= uz * gz
                         if shift_out is not None:
                             ks += vj * w
-                            rr = w / w_dx
+                            rr = w * inv_w_dx
                             anti = 1.0 + 0.2 * rr * rr * rr * rr
                             gcx += anti * gx
                             gcy += anti * gy
                             gcz += anti * gz
-                            drj = rhoj - rhoi
-                            grx += drj * gx
-                            gry += drj * gy
-                            grz += drj * gz
+                            gnx += gx
+                            gny += gy
+                            gnz += gz
+                            near = max(near, free_surface[j])  # NEAR_FREE_SURFACE
                     if heat is not None:
                         if kirchhoff and material[j] == mi:
                             # one material with k(T): 2 (phi_a - phi_b) (thermal.py)
@@ -316,13 +326,14 @@ def fluid_fluid_rates(
                 grad_v[i, 2, 2] = g22
         if shift_out is not None:
             kernel_sum[i] = ks + mass[i] / rhoi * w_self
+            near_surface[i] = near
             grad_c[i, 0] = gcx
             grad_c[i, 1] = gcy
-            grad_rho[i, 0] = grx
-            grad_rho[i, 1] = gry
+            grad_gamma[i, 0] = gnx
+            grad_gamma[i, 1] = gny
             if three:
                 grad_c[i, 2] = gcz
-                grad_rho[i, 2] = grz
+                grad_gamma[i, 2] = gnz
 
 
 class FluidModule(PhysicsModule):
@@ -343,6 +354,7 @@ class FluidModule(PhysicsModule):
         #: some material's k varies with T: same-material pairs use the Kirchhoff form
         self.kirchhoff = self.heat and config.heat.conductivity.varies
         self._empty = np.zeros(0)
+        self._empty_mask = np.zeros(0, dtype=bool)
 
     def fields(self):
         specs = (
@@ -350,13 +362,15 @@ class FluidModule(PhysicsModule):
             FieldSpec("drho", unit="kg/m^3/s"),
             FieldSpec("p_over_rho2", unit="Pa m^6/kg^2"),
         )
-        if self.shifting or self.rheology:
+        if self.rheology:
             specs += (FieldSpec("grad_v", tensor=True, unit="1/s"),)
         if self.shifting:
             specs += (
                 FieldSpec("grad_c", vector=True, unit="1/m"),
+                FieldSpec("grad_gamma", vector=True, unit="1/m"),
                 FieldSpec("kernel_sum"),
-                FieldSpec("grad_rho", vector=True, unit="kg/m^4"),
+                FieldSpec("free_surface", dtype=np.int8),
+                FieldSpec("near_surface", dtype=np.int8),
             )
         return {"fluid": specs}
 
@@ -368,12 +382,13 @@ class FluidModule(PhysicsModule):
 
     def velocity_gradient(self, fluid):
         """The velocity gradient the pair passes fill, or None when nothing needs it."""
-        return fluid["grad_v"] if self.shifting or self.rheology else None
+        return fluid["grad_v"] if self.rheology else None
 
     def shifting_arrays(self, fluid):
-        """(grad_c, kernel_sum, grad_rho) of shifting, or None when it is off."""
+        """(grad_c, grad_gamma, kernel_sum, free_surface, near_surface) of shifting, or
+        None when it is off."""
         if self.shifting:
-            return fluid["grad_c"], fluid["kernel_sum"], fluid["grad_rho"]
+            return tuple(fluid[name] for name in SHIFTING_FIELDS)
         return None
 
     def heat_arrays(self, fluid):
@@ -440,18 +455,22 @@ class FluidModule(PhysicsModule):
             return
         vmax, _, _ = max_norms(fluid["v"], fluid["acc"])
         coef = shifting_coefficient(sim.config.shifting, sim.config.h, vmax, sim.state.dt)
-        apply_shifting(
-            fluid["x"],
-            fluid["v"],
-            fluid["rho"],
-            fluid["grad_c"],
-            fluid["grad_v"],
-            fluid["grad_rho"],
-            fluid["kernel_sum"],
-            coef,
-            SURFACE_KERNEL_SUM,
-        )
+        apply_shifting(fluid["x"], self.shifting_arrays(fluid), coef, sim.config.h, self.held(sim))
         sim.remove_exits()
+
+    def held(self, sim) -> np.ndarray:
+        """The fluid particles that shifting leaves in place: those in an inlet's buffer
+        (their velocity is imposed) and those frozen by solidification (physics/thermal.py
+        ``freeze``); an empty array when there are none of either kind."""
+        cfg = sim.config
+        fluid = sim.state.fluid
+        held = self._empty_mask
+        if cfg.inlets:
+            held = in_buffers(sim.state, cfg.inlets, sim.state.time)
+        if self.heat and np.any(cfg.heat.rigid_above <= 1.0):
+            frozen = fluid["solid_fraction"] > cfg.heat.rigid_above[fluid["material"]]
+            held = frozen | held if len(held) else frozen
+        return held
 
     def dt_limit(self, sim):
         cfg = sim.config

@@ -96,6 +96,14 @@ def emit(
     return added
 
 
+def _in_buffer(fluid, src: InletSource, u: np.ndarray) -> np.ndarray:
+    """The fluid particles of ``src``'s body within its buffer, for inflow velocity u."""
+    n = src.normal(u)
+    plane = src.points[0, src.axis]
+    ahead = (fluid["x"][:, src.axis] - plane) * n[src.axis]
+    return (fluid["body"] == src.body) & (ahead < src.buffer)
+
+
 def impose_buffer_velocity(state: SimulationState, sources: list[InletSource], t: float) -> None:
     """Particles of an active inlet within its buffer move at the inlet velocity."""
     fluid = state.fluid
@@ -103,8 +111,15 @@ def impose_buffer_velocity(state: SimulationState, sources: list[InletSource], t
         if not src.start <= t < src.stop:
             continue
         u = np.asarray(src.velocity(t), dtype=float)
-        n = src.normal(u)
-        plane = src.points[0, src.axis]
-        ahead = (fluid["x"][:, src.axis] - plane) * n[src.axis]
-        sel = (fluid["body"] == src.body) & (ahead < src.buffer)
-        fluid["v"][sel] = u
+        fluid["v"][_in_buffer(fluid, src, u)] = u
+
+
+def in_buffers(state: SimulationState, sources: list[InletSource], t: float) -> np.ndarray:
+    """Which fluid particles lie in the buffer of an inlet active at t (their velocity
+    is imposed, so particle shifting leaves them where they are)."""
+    fluid = state.fluid
+    held = np.zeros(len(fluid), dtype=bool)
+    for src in sources:
+        if src.start <= t < src.stop:
+            held |= _in_buffer(fluid, src, np.asarray(src.velocity(t), dtype=float))
+    return held

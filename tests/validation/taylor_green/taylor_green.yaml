@@ -7,14 +7,14 @@
 # Starts from the velocity field alone (uniform pressure, as issue 11 asks): the pressure
 #   field builds up in the first acoustic periods (L / c0 = 0.1 s). No artificial
 #   viscosity.
-# Smoothing length: the default h = 1.5 dx (Wendland C2, support 3 dx), with the default
-#   (Morris) viscous term: at 1.3 dx (about 21 neighbours) the vortex mode decays too
-#   fast and does not converge with resolution. Measured E_k decay-rate errors (shifting 6):
-#     Morris term, no initial pressure: nx = 50 to t = 1 +0.29 % at 1.5 dx (+10.7 % at
-#       1.3 dx from the exact pressure); nx = 100 to t = 2 -0.41 % (-0.49 % from the
-#       exact pressure)
-#     Cleary's term, exact initial pressure, nx = 50: 1.3 dx +8.8 %, 1.5 dx -1.8 %,
-#       2 dx -1.3 %; nx = 100: 1.3 dx +27 %, 1.5 dx -2.6 %, 2 dx -2.3 %
+# Scheme: the defaults (Wendland C2 at h = 1.5 dx, Morris' viscous term) with particle
+#   shifting A = 6 (numerics.shifting, off by default; README "Known limitations" says
+#   why), artificial viscosity off. Without shifting the square lattice clumps under
+#   the vortex's strain and E_k decays 128 % too fast (h = 1.5 dx). Measured E_k
+#   decay-rate errors: nx = 50 to t = 1 +0.10 %; nx = 100 to t = 2 -0.41 %. With
+#   A = 4: +1.8 % (nx = 50); A = 2: +13 %. With Lind's velocity correction and the
+#   kernel-sum surface test (before session 12): +0.29 % and -0.41 %; at h = 1.3 dx
+#   +10.7 % (nx = 50); Cleary's term at 1.5 dx -1.8 % and -2.6 %.
 # Resolution: nx = 50 (spacing 0.02, default suite), nx = 100 (validate.py).
 # Expected runtime: about 5 s (nx = 50) to t = 1; a minute (nx = 100) to t = 2.
 # Look at: totals.kinetic_energy against exp(-1.579 t).
@@ -50,9 +50,4 @@ probes:
   - {name: totals, type: totals, interval: 0.02}
 numerics:
   artificial_viscosity: 0.0
-  # Particle shifting (Lind et al. 2012, with the anti-clumping factor of Sun et al.
-  # 2017) at the top of Lind's range: without it the square lattice clumps under the
-  # vortex's strain (measured with Cleary's term at h = 2 dx: E_k decays 1.9x too fast
-  # to t = 1; with A = 2, 17 % too fast; A = 4, 2 % too fast; A = 6, 1.3 % too slow;
-  # at h = 1.5 dx without shifting +128 %).
   shifting: 6.0

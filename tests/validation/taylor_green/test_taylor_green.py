@@ -1,8 +1,9 @@
 """Taylor-Green vortex, Re = 100 (VALIDATION.md section 5): the kinetic-energy decay rate
 from a log-linear fit of E_k(t) over 0 < t <= 1 within 5 % of 16 pi^2 nu / L^2 at
 nx = 50 (nx = 100 to t = 2 in the slow test and scripts/validate.py). The case starts
-from the velocity field alone and uses h = 1.5 dx with shifting (its header gives the
-reason and the measured errors). The u_max amplitude error is printed (not asserted)."""
+from the velocity field alone at the default scheme with particle shifting,
+artificial viscosity off (its header gives the reason and the measured errors). The
+u_max amplitude error is printed (not asserted)."""
 
 import pytest
 from validation_bench import assert_checks, run_taylor_green
