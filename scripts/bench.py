@@ -1,7 +1,7 @@
 #!/usr/bin/env python
 """Benchmarks of the sphcli solver (issue 5), against the yardstick of the same run.
 
-usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,n,m,h,r,b,c,g,p,s,d,f]
+usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,n,k,m,h,r,b,c,g,p,s,d,f]
                                [--json FILE] [--stability] [--no-startup] [--no-tts]
                                [--loop-seconds S]
 
@@ -14,6 +14,8 @@ Cases
      default scheme (h = 1.5 dx, Morris' viscous term, artificial viscosity 0.01,
      predictor-corrector); its time to t = 0.1 s against case a's is the cost of the
      defaults (target: at most 1.5)
+  k  case n with particle shifting (``numerics.shifting: 6``): its step cost against
+     case n's is the cost of shifting
   m  case a on mDBC walls (physics/boundary.py ``mdbc``): its step cost against case
      a's is the cost of the ghost-node density
   h  case a with heat on: the column at 350 K, the tank's walls held at 300 K; its
@@ -192,6 +194,16 @@ def case_n(dx: float, end: float = 2.0) -> dict:
     data["materials"]["water"]["viscosity"] = 1.0e-3
     del data["bodies"][1]["boundary"]
     del data["numerics"]
+    return data
+
+
+def case_k(dx: float, end: float = 2.0) -> dict:
+    """Case n with particle shifting (A = 6); against case n it gives the cost of
+    shifting (physics/shifting.py)."""
+    data = case_n(dx, end)
+    data["name"] = "bench_dam_break_2d_shifting"
+    data["description"] = "benchmark case k: case n with particle shifting"
+    data["numerics"] = {"shifting": 6.0}
     return data
 
 
@@ -441,6 +453,7 @@ def case_f(dx: float, end: float = 1.0) -> dict:
 CASE_BUILDERS = {
     "a": case_a,
     "n": case_n,
+    "k": case_k,
     "m": case_m,
     "h": case_h,
     "r": case_r,
@@ -452,9 +465,12 @@ CASE_BUILDERS = {
     "d": case_d,
     "f": case_f,
 }
+#: the cases in two dimensions
+TWO_D_CASES = ("a", "n", "k", "m", "h", "r")
 CASE_TITLES = {
     "a": "2D dam break (PySPH)",
     "n": "2D dam break, default scheme",
+    "k": "2D dam break, default scheme with shifting",
     "m": "2D dam break on mDBC walls",
     "h": "2D dam break with heat",
     "r": "2D dam break with a floating box",
@@ -473,6 +489,7 @@ SIZES = {
     "full": {
         "a": [("a", "dx=0.01", 0.01, 23_618)],
         "n": [("n", "dx=0.01", 0.01, 23_618)],
+        "k": [("k", "dx=0.01", 0.01, 23_618)],
         "m": [("m", "dx=0.01", 0.01, 23_618)],
         "h": [("h", "dx=0.01", 0.01, 23_618)],
         "r": [("r", "dx=0.01", 0.01, 24_062)],
@@ -491,6 +508,7 @@ SIZES = {
     "quick": {
         "a": [("a", "dx=0.02", 0.02, 6_818)],
         "n": [("n", "dx=0.02", 0.02, 6_818)],
+        "k": [("k", "dx=0.02", 0.02, 6_818)],
         "m": [("m", "dx=0.02", 0.02, 6_818)],
         "h": [("h", "dx=0.02", 0.02, 6_818)],
         "r": [("r", "dx=0.02", 0.02, 7_022)],
@@ -1315,6 +1333,10 @@ def analyse(result: dict, max_threads: int) -> None:
     if ra and rh and ra.get("particle_steps_per_second") and rh.get("particle_steps_per_second"):
         ratio = ra["particle_steps_per_second"] / rh["particle_steps_per_second"]
         target(f"h: step cost with heat / case a ({t} thr)", "<= 1.30", ratio, ratio <= 1.3, ".3f")
+    rn, rk = rec("n", t), rec("k", t)
+    if rn and rk and rn.get("particle_steps_per_second") and rk.get("particle_steps_per_second"):
+        ratio = rn["particle_steps_per_second"] / rk["particle_steps_per_second"]
+        target(f"k: step cost with shifting / case n ({t} thr)", "-", ratio, True, ".3f")
     rg = rec("g", t)
     if rg and rg.get("breakdown") and rg.get("loop_seconds"):
         coupling = rg["breakdown"]["grains"]["seconds"]
@@ -1502,7 +1524,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     ap.add_argument(
         "--cases",
-        default="a,n,m,h,r,b,c,g,p,s,d,f",
+        default="a,n,k,m,h,r,b,c,g,p,s,d,f",
         help="cases to run, comma-separated (a,m,h,r,b,c,g,p,s,d,f)",
     )
     ap.add_argument("--json", type=Path, help="write the records and derived numbers here")
@@ -1565,7 +1587,7 @@ def main(argv: list[str] | None = None) -> int:
     for case in cases:
         for key, label, dx, n_est in SIZES[mode][case]:
             spec = {"case": key, "dx": dx}
-            dim = 2 if key in ("a", "n", "m", "h", "r") else 3
+            dim = 2 if key in TWO_D_CASES else 3
             for t in threads:
                 log(f"case {key} {label} (dx={dx}), {t} thread(s) ...")
                 # yardstick before and after (drift on a shared machine), ours between

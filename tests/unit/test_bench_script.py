@@ -22,7 +22,7 @@ def test_case_builders_validate(bench):
     from sphcli.case import case_from_dict
 
     for key, builder in bench.CASE_BUILDERS.items():
-        two_d = key in ("a", "n", "m", "h", "r")
+        two_d = key in bench.TWO_D_CASES
         case = case_from_dict(builder(0.2 if two_d else 0.25))
         assert case.dimensions == (2 if two_d else 3)
 
