@@ -814,6 +814,7 @@ class WallModule(PhysicsModule):
             fluid["drho"],
             fluid["acc"],
             fluid["wall_weight"],
+            # (grad_gamma, kernel_sum, near_surface) of shifting.SHIFTING_FIELDS
             shifting[1:3] + shifting[4:] if shifting is not None else None,
             fm.velocity_gradient(fluid),
         )

@@ -50,9 +50,14 @@ Only the positions move: the velocity and density are not carried to the new pla
 correction and 0.29 % with it, and the correction needs grad v and grad rho (12
 numbers a particle in 3D) in every default run.
 
-On by default (``numerics.shifting``): plain weakly compressible SPH turns a square
+Off by default (``numerics.shifting: 0``). Plain weakly compressible SPH turns a square
 lattice into clumps under sustained strain (the Taylor-Green vortex's kinetic energy
-then decays 128 % too fast at h = 1.5 dx).
+then decays 128 % too fast at h = 1.5 dx), so long sheared flows set it (the
+Taylor-Green validation: A = 6). On in every case it passes every validation but two
+(measured in session 12 with these rules): the corner throw of tests/validation/no_leak
+still blows particles through the floor at t = 0.058 s (29 of 512 leave the domain; on
+mDBC walls it passes), and a dense box settling on a floor still moves at 0.023 m/s at
+the end (tolerance 0.01).
 """
 
 from numba import njit, prange
