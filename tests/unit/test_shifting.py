@@ -1,6 +1,7 @@
-"""Particle shifting's free-surface treatment (physics/shifting.py): a slab of square
-lattice, periodic along x, with free surfaces above and below, through the fluid pass
-and ``apply_shifting`` as the loop calls them."""
+"""Particle shifting (physics/shifting.py): its free-surface treatment on a slab of
+square lattice, periodic along x, with free surfaces above and below, through the fluid
+pass and ``apply_shifting`` as the loop calls them; held particles and an inlet's
+buffer."""
 
 import numpy as np
 import pytest
