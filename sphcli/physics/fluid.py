@@ -353,6 +353,8 @@ class FluidModule(PhysicsModule):
         self.heat = config.heat is not None
         #: some material's k varies with T: same-material pairs use the Kirchhoff form
         self.kirchhoff = self.heat and config.heat.conductivity.varies
+        #: some material freezes: its frozen particles are not shifted (``held``)
+        self.freezing = self.heat and config.heat.freezing
         self._empty = np.zeros(0)
         self._empty_mask = np.zeros(0, dtype=bool)
 
@@ -467,8 +469,8 @@ class FluidModule(PhysicsModule):
         held = self._empty_mask
         if cfg.inlets:
             held = in_buffers(sim.state, cfg.inlets, sim.state.time)
-        if self.heat and np.any(cfg.heat.rigid_above <= 1.0):
-            frozen = fluid["solid_fraction"] > cfg.heat.rigid_above[fluid["material"]]
+        if self.freezing:
+            frozen = cfg.heat.frozen(fluid["solid_fraction"], fluid["material"])
             held = frozen | held if len(held) else frozen
         return held
 

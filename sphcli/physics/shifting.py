@@ -96,19 +96,17 @@ def apply_shifting(x, shift, coefficient, h, held):
         norm2 = n0 * n0 + n1 * n1 + n2 * n2
         surface = kernel_sum[i] < SURFACE_KERNEL_SUM and norm2 > gradient2
         free_surface[i] = 1 if surface else 0
+        near = near_surface[i]
+        if near & NEAR_WALL or (some_held and held[i]):
+            continue
         d0 = -coefficient * grad_c[i, 0]
         d1 = -coefficient * grad_c[i, 1]
         d2 = -coefficient * grad_c[i, 2] if dim == 3 else 0.0
-        near = near_surface[i]
-        if near & NEAR_WALL:
-            continue
         if (surface or near & NEAR_FREE_SURFACE) and norm2 > 0.0:
             along = (d0 * n0 + d1 * n1 + d2 * n2) / norm2
             d0 -= along * n0
             d1 -= along * n1
             d2 -= along * n2
-        if some_held and held[i]:
-            continue
         x[i, 0] += d0
         x[i, 1] += d1
         if dim == 3:

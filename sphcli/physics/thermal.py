@@ -530,6 +530,16 @@ class HeatConfig:
     rigid_above: np.ndarray
     alpha_max: float
 
+    @property
+    def freezing(self) -> bool:
+        """Whether any material freezes (``rigid_above`` <= 1)."""
+        return bool(np.any(self.rigid_above <= 1.0))
+
+    def frozen(self, solid_fraction: np.ndarray, material: np.ndarray) -> np.ndarray:
+        """Which particles ``freeze`` holds: solid fraction above their material's
+        ``rigid_above``."""
+        return solid_fraction > self.rigid_above[material]
+
     def table_tuple(self):
         t = self.table
         return (t.offsets, t.T, t.H, t.fs, t.c_lo, t.c_hi)
@@ -556,7 +566,7 @@ class HeatModule(PhysicsModule):
         self.wall_terms = "thermal_kind" in wall and bool(
             np.any((wall["thermal_kind"] == HELD) | (wall["thermal_kind"] == HEAT_TRANSFER))
         )
-        self.freezing = bool(np.any(heat.rigid_above <= 1.0))
+        self.freezing = heat.freezing
         self._table = heat.table_tuple()
         self._conductivity = heat.conductivity.as_tuple()
         self._power = 0.0
