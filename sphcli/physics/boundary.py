@@ -479,9 +479,6 @@ def fluid_wall_rates(
         az = 0.0
         wsum = 0.0
         ks = 0.0
-        gnx = 0.0
-        gny = 0.0
-        gnz = 0.0
         fx = 0.0
         fy = 0.0
         fz = 0.0
@@ -553,12 +550,16 @@ def fluid_wall_rates(
                     if three:
                         az += mv * (uz - sd * dv_dn[k, 2]) - g * rz
                     if shift_out is not None:
-                        # the wall's share of Gamma and its gradient
+                        # the wall's share of Gamma and its gradient; the gradient is
+                        # summed in the array, as three more scalar sums beside the
+                        # wall force's four made this loop 4.6 times slower (numba 0.68,
+                        # 3D hydrostatic tank)
                         vk = mk / rhok
                         ks += vk * w
-                        gnx += vk * f * rx
-                        gny += vk * f * ry
-                        gnz += vk * f * rz
+                        grad_gamma[i, 0] += vk * f * rx
+                        grad_gamma[i, 1] += vk * f * ry
+                        if three:
+                            grad_gamma[i, 2] += vk * f * rz
                     if grad_v is not None and slip[k] == 0:
                         # v_k - v_a = -beta (v_a - v_w), u = v_a - v_w
                         vb = -(1.0 + depth_k / max(dist, 0.5 * r0)) * mk / rhok * f
@@ -586,10 +587,6 @@ def fluid_wall_rates(
             # a wall particle within the support: shifting leaves this one in place
             near_surface[i] |= NEAR_WALL
             kernel_sum[i] += ks
-            grad_gamma[i, 0] += gnx
-            grad_gamma[i, 1] += gny
-            if three:
-                grad_gamma[i, 2] += gnz
         wall_weight[i] = wsum
         if wsum > 0.0:
             ax += fx / wsum
