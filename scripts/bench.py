@@ -9,13 +9,14 @@ Cases
   a  2D dam break (PySPH geometry): a 1 m x 2 m water column in a 4 m x 4 m tank open
      at the top, dx = 0.01 (23,618 particles: 20,000 fluid, 3,618 wall in 3 layers),
      Wendland C2, h = 1.3 dx, c_s = 10 sqrt(2 g H) = 62.64 m/s, artificial viscosity
-     0.1, no physical viscosity, symplectic integrator (one force evaluation per step)
+     0.1, no physical viscosity, symplectic integrator (one force evaluation per step),
+     no particle shifting
   n  case a as a user writes it: the spacing and water (mu = 1e-3 Pa s) only, so the
      default scheme (h = 1.5 dx, Morris' viscous term, artificial viscosity 0.01,
-     predictor-corrector); its time to t = 0.1 s against case a's is the cost of the
-     defaults (target: at most 1.5)
-  k  case n with particle shifting (``numerics.shifting: 6``): its step cost against
-     case n's is the cost of shifting
+     particle shifting A = 6, predictor-corrector); its time to t = 0.1 s against case
+     a's is the cost of the defaults (target: at most 1.5)
+  k  case n without particle shifting (``numerics.shifting: 0``): case n's step cost
+     against it is the cost of shifting
   m  case a on mDBC walls (physics/boundary.py ``mdbc``): its step cost against case
      a's is the cost of the ghost-node density
   h  case a with heat on: the column at 350 K, the tank's walls held at 300 K; its
@@ -27,7 +28,8 @@ Cases
   c  3D tank for scaling: a 1 x 1 x 1 m tank (open top) holding a 0.6 x 1 x 0.8 m water
      block against the -x wall, at about 30k, 300k and 1M particles (dx = 0.032,
      0.013, 0.0085: 31,480, 314,191, 1,004,996); bytes per particle from the peak-RSS
-     difference of the two largest sizes
+     difference of the two largest sizes. Cases b and c keep case a's numerics (no
+     shifting), so their figures compare with earlier runs
   g  case c with 10^4 glass grains of 5 mm in the upper half of the water block
      (physics/grains.py), dx = 0.0169 (about 10^5 fluid particles): the grain coupling
      phase (sampling the fluid at the grains, drag and buoyancy, the reaction on the
@@ -52,7 +54,7 @@ Cases
      so flaws activate and damage grows in the timed steps); its damage pass per
      particle against case s's solid pass is the cost of damage
   f  case s as water (c_s = 20 m/s, mu = 1e-3, v = (y', -x', 0)): the fluid pass of the
-     same 3D lattice
+     same 3D lattice, without particle shifting (a solid has none)
   quick sizes: a at dx = 0.02 (6,818), b at dx = 0.038 (39,200), c at 30k and 100k,
      g and p at 30k (with 10^4 grains, bubbles), r at dx = 0.02 (7,022), s, d and f at dx = 0.006
      (8,000)
@@ -181,7 +183,7 @@ def case_a(dx: float, end: float = 2.0) -> dict:
         ],
         "time": {"end": end, "cfl": 0.25},
         "output": {"interval": FRAME_INTERVAL, "fields": FRAME_FIELDS},
-        "numerics": {"artificial_viscosity": 0.1, "integrator": "symplectic"},
+        "numerics": {"artificial_viscosity": 0.1, "integrator": "symplectic", "shifting": 0.0},
     }
 
 
@@ -198,12 +200,12 @@ def case_n(dx: float, end: float = 2.0) -> dict:
 
 
 def case_k(dx: float, end: float = 2.0) -> dict:
-    """Case n with particle shifting (A = 6); against case n it gives the cost of
-    shifting (physics/shifting.py)."""
+    """Case n without particle shifting; case n against it gives the cost of shifting
+    (physics/shifting.py)."""
     data = case_n(dx, end)
-    data["name"] = "bench_dam_break_2d_shifting"
-    data["description"] = "benchmark case k: case n with particle shifting"
-    data["numerics"] = {"shifting": 6.0}
+    data["name"] = "bench_dam_break_2d_no_shifting"
+    data["description"] = "benchmark case k: case n without particle shifting"
+    data["numerics"] = {"shifting": 0.0}
     return data
 
 
@@ -287,7 +289,7 @@ def case_b(dx: float, end: float = 1.0) -> dict:
         ],
         "time": {"end": end, "cfl": 0.25},
         "output": {"interval": FRAME_INTERVAL, "fields": FRAME_FIELDS},
-        "numerics": {"artificial_viscosity": 0.1, "integrator": "symplectic"},
+        "numerics": {"artificial_viscosity": 0.1, "integrator": "symplectic", "shifting": 0.0},
     }
 
 
@@ -320,7 +322,7 @@ def case_c(dx: float, end: float = 1.0) -> dict:
         ],
         "time": {"end": end, "cfl": 0.25},
         "output": {"interval": FRAME_INTERVAL, "fields": FRAME_FIELDS},
-        "numerics": {"artificial_viscosity": 0.1, "integrator": "symplectic"},
+        "numerics": {"artificial_viscosity": 0.1, "integrator": "symplectic", "shifting": 0.0},
     }
 
 
@@ -447,6 +449,7 @@ def case_f(dx: float, end: float = 1.0) -> dict:
     data = _cube(dx, end, _water(20.0, 1.0e-3), ["y-0.06", "-(x-0.06)", "0.0"])
     data["name"] = "bench_fluid_cube_3d"
     data["description"] = "benchmark case f: case s as water"
+    data["numerics"] = {"shifting": 0.0}
     return data
 
 
@@ -470,7 +473,7 @@ TWO_D_CASES = ("a", "n", "k", "m", "h", "r")
 CASE_TITLES = {
     "a": "2D dam break (PySPH)",
     "n": "2D dam break, default scheme",
-    "k": "2D dam break, default scheme with shifting",
+    "k": "2D dam break, default scheme without shifting",
     "m": "2D dam break on mDBC walls",
     "h": "2D dam break with heat",
     "r": "2D dam break with a floating box",
@@ -1335,8 +1338,8 @@ def analyse(result: dict, max_threads: int) -> None:
         target(f"h: step cost with heat / case a ({t} thr)", "<= 1.30", ratio, ratio <= 1.3, ".3f")
     rn, rk = rec("n", t), rec("k", t)
     if rn and rk and rn.get("particle_steps_per_second") and rk.get("particle_steps_per_second"):
-        ratio = rn["particle_steps_per_second"] / rk["particle_steps_per_second"]
-        target(f"k: step cost with shifting / case n ({t} thr)", "-", ratio, True, ".3f")
+        ratio = rk["particle_steps_per_second"] / rn["particle_steps_per_second"]
+        target(f"n: step cost with shifting / case k ({t} thr)", "-", ratio, True, ".3f")
     rg = rec("g", t)
     if rg and rg.get("breakdown") and rg.get("loop_seconds"):
         coupling = rg["breakdown"]["grains"]["seconds"]

@@ -1062,11 +1062,11 @@ class Numerics(CaseModel):
         default=0.05, description="repulsive wall-force coefficient K in units of c_s^2 [-]"
     )
     shifting: NonNegativeFloat = Field(
-        default=0.0,
+        default=6.0,
         description="particle shifting coefficient A of Lind et al. (2012), 0 = off: each"
         " step the fluid's particles move by -A h |v|_max dt grad C, along the surface at"
         " a free surface (delta+-SPH, Sun et al. 2017) and not beside walls"
-        " (sphcli/physics/shifting.py); for long sheared flows, e.g. 6 [-]",
+        " (sphcli/physics/shifting.py) [-]",
     )
     gravity_ramp: NonNegativeFloat = Field(
         default=0.0,

@@ -50,14 +50,14 @@ Only the positions move: the velocity and density are not carried to the new pla
 correction and 0.29 % with it, and the correction needs grad v and grad rho (12
 numbers a particle in 3D) in every default run.
 
-Off by default (``numerics.shifting: 0``). Plain weakly compressible SPH turns a square
-lattice into clumps under sustained strain (the Taylor-Green vortex's kinetic energy
-then decays 128 % too fast at h = 1.5 dx), so long sheared flows set it (the
-Taylor-Green validation: A = 6). On in every case it passes every validation but two
-(measured in session 12 with these rules): the corner throw of tests/validation/no_leak
-still blows particles through the floor at t = 0.058 s (29 of 512 leave the domain; on
-mDBC walls it passes), and a dense box settling on a floor still moves at 0.023 m/s at
-the end (tolerance 0.01).
+On by default (``numerics.shifting: 6``; 0 turns it off). Plain weakly compressible
+SPH turns a square lattice into clumps under sustained strain: the Taylor-Green
+vortex's kinetic energy then decays 128 % too fast at h = 1.5 dx, and within 0.10 %
+of the exact rate with A = 6 (its case header gives the other coefficients tried).
+D takes the largest speed of the set, not each particle's own (DualSPHysics'
+choice): with its own speed a particle at a stagnation point, where
+the strain clumps the lattice, is not shifted, and the vortex's E_k at t = 1 reads
+0.1854 of its start against the exact 0.2062 (nx = 50).
 """
 
 from numba import njit, prange

@@ -11,8 +11,9 @@ section 10): runners shared by tests/validation/floating, tests/validation/moori
   within 30 % of it (added mass makes it longer; no reference gives it).
 - ``run_rise_sink`` (floating/sink.yaml): a light box released under water rises to
   the surface and floats there (its centre within D / 2 of the still-water level); a
-  dense one sinks to the floor and stays: at rest, no particle of it below the floor's
-  surface.
+  dense one sinks to the floor and stays: no particle of it below the floor's surface,
+  and at rest over the last ``REST_WINDOW`` (its mean speed there below 0.01 m/s, its
+  centre's height within ``REST_RANGE`` spacings).
 - ``run_hanging`` (mooring/hanging.yaml): a box in air on a tendon bounces with the
   period 2 pi sqrt(m L / EA) within 2 %.
 - ``run_tethered`` (mooring/tethered.yaml): a buoyant box held under water by a taut
@@ -38,6 +39,8 @@ PERIOD_TOL = 0.02
 TENSION_TOL = 0.02
 TETHER_SETTLE = 1.0  # [s]
 SAMPLE = 0.005  # [s]
+REST_WINDOW = 0.5  # [s] the dense box at rest: its motion over the run's last REST_WINDOW
+REST_RANGE = 0.25  # [dx] ... stays within a quarter spacing of one height there
 
 
 def _overrides(spacing: float | None) -> list[str]:
@@ -179,13 +182,29 @@ def run_rise_sink(spacing: float | None = None) -> Result:
             f" centre {s['dense'][-1]:.4g} m",
         )
     )
+    # at rest: measured over a window, since a box resting on a floor of particles
+    # jitters (+-0.04 m/s, +-0.5 mm at dx = 0.02), so one sample of its speed is noise
+    window = times > times[-1] - REST_WINDOW
+    centre = s["dense"][window]
+    drift = abs(float(centre[-1] - centre[0])) / REST_WINDOW
+    jitter = float(np.sqrt(np.mean(s["dense:speed"][window] ** 2)))
     res.checks.append(
         Check(
-            "dense box at rest on the floor",
-            abs(float(s["dense:speed"][-1])),
+            f"dense box at rest on the floor: its mean speed over the last {REST_WINDOW:g} s",
+            drift,
             0.01,
             "m/s",
-            detail="its vertical speed at the end",
+            detail=f"rms vertical speed {jitter:.3g} m/s in the window",
+        )
+    )
+    spread = float(centre.max() - centre.min())
+    res.checks.append(
+        Check(
+            f"dense box stays: the range of its centre's height over the last {REST_WINDOW:g} s",
+            spread / case.particles.spacing,
+            REST_RANGE,
+            "dx",
+            detail=f"{spread:.3g} m",
         )
     )
     res.series["boxes"] = (times, s["light"], s["dense"], s["level"])

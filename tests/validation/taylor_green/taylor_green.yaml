@@ -7,14 +7,15 @@
 # Starts from the velocity field alone (uniform pressure, as issue 11 asks): the pressure
 #   field builds up in the first acoustic periods (L / c0 = 0.1 s). No artificial
 #   viscosity.
-# Scheme: the defaults (Wendland C2 at h = 1.5 dx, Morris' viscous term) with particle
-#   shifting A = 6 (numerics.shifting, off by default; README "Known limitations" says
-#   why), artificial viscosity off. Without shifting the square lattice clumps under
-#   the vortex's strain and E_k decays 128 % too fast (h = 1.5 dx). Measured E_k
-#   decay-rate errors: nx = 50 to t = 1 +0.10 %; nx = 100 to t = 2 -0.41 %. With
-#   A = 4: +1.8 % (nx = 50); A = 2: +13 %. With Lind's velocity correction and the
-#   kernel-sum surface test (before session 12): +0.29 % and -0.41 %; at h = 1.3 dx
-#   +10.7 % (nx = 50); Cleary's term at 1.5 dx -1.8 % and -2.6 %.
+# Scheme: the defaults (Wendland C2 at h = 1.5 dx, Morris' viscous term, particle
+#   shifting A = 6), artificial viscosity off. Without shifting (numerics.shifting: 0)
+#   the square lattice clumps under the vortex's strain and E_k decays 128 % too fast.
+#   Measured E_k decay-rate errors: nx = 50 to t = 1 +0.10 %; nx = 100 to t = 2
+#   -0.41 %. With A = 4: +1.8 % (nx = 50); A = 2: +13 %. Shifting by each particle's own
+#   speed (A h |v_a| dt, as DualSPHysics does) instead of the largest: E_k/E_k0 at t = 1
+#   0.1854 against 0.2062 (nx = 50), as the stagnation points, where the strain
+#   clumps the lattice, are then not shifted. Cleary's term at 1.5 dx -1.8 % and
+#   -2.6 %.
 # Resolution: nx = 50 (spacing 0.02, default suite), nx = 100 (validate.py).
 # Expected runtime: about 5 s (nx = 50) to t = 1; a minute (nx = 100) to t = 2.
 # Look at: totals.kinetic_energy against exp(-1.579 t).
@@ -27,7 +28,6 @@ domain:
   periodic: [true, true]
 particles:
   spacing: 0.02
-  kernel: wendland_c2
 materials:
   fluid:
     type: fluid
@@ -43,11 +43,9 @@ bodies:
       velocity: ["-cos(2*pi*x)*sin(2*pi*y)", "sin(2*pi*x)*cos(2*pi*y)"]
 time:
   end: 1.0
-  cfl: 0.25
 output:
   interval: 0.1
 probes:
   - {name: totals, type: totals, interval: 0.02}
 numerics:
   artificial_viscosity: 0.0
-  shifting: 6.0
