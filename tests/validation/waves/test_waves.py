@@ -8,15 +8,15 @@ reflection coefficient (below 0.1, Goda & Suzuki) pass at both resolutions. The 
 run with the artificial viscosity off (the piston's header: at the default alpha = 0.01
 it takes up to a tenth of the height by the gauges). The incident height 2 to 2.5
 wavelengths from the paddle is then within the issue's 10 % at 20 particles in the
-depth (piston -7.2 %, flap -9.4 %; tests/validation/wave_bench.py in
-scripts/validate.py and the slow tests) and for the forcing zone at 10 (-9.0 %), but
-not for the paddles at 10 (piston -14.1 % at H = 2 dx, flap -24.6 % at H = 1.25 dx):
+depth (piston -6.7 %, flap -9.2 %; tests/validation/wave_bench.py in
+scripts/validate.py and the slow tests) and for the forcing zone at 10 (-7.0 %), but
+not for the paddles at 10 (piston -12.6 % at H = 2 dx, flap -18.3 % at H = 1.25 dx):
 the paddle makes the target height (cases/wave_flume_2d.yaml), and the scheme's
 remaining numerical dissipation takes more of it the fewer particles carry the wave.
 Goring's solitary wave (H/h = 0.2) keeps its celerity within 3 % of sqrt(g (h + H))
 and its crest within 10 % of H at both resolutions; a focused group (A = 0.05 m) peaks
 on time at both, at x_f and within 15 % of A only at 0.025 m. The xfail reasons give
-the numbers."""
+the numbers, measured at the default scheme (particle shifting on; session 13)."""
 
 import pytest
 from validation_bench import assert_checks
@@ -55,7 +55,7 @@ def test_piston_reflection_coefficient(piston):
 
 @pytest.mark.xfail(
     strict=True,
-    reason="measured at dx = 0.05 m (H = 2 dx): H_I = 0.0859 m, 14.1 % low (0.0928 m, 7.2 % "
+    reason="measured at dx = 0.05 m (H = 2 dx): H_I = 0.0874 m, 12.6 % low (0.0933 m, 6.7 % "
     "low at 0.025 m): numerical dissipation between the paddle and the gauges",
 )
 def test_piston_height(piston):
@@ -68,8 +68,8 @@ def test_flap_wavelength(flap):
 
 @pytest.mark.xfail(
     strict=True,
-    reason="measured at dx = 0.04 m (H = 1.25 dx): H_I = 0.0377 m, 24.6 % low (0.0453 m, "
-    "9.4 % low at 0.02 m): numerical dissipation between the paddle and the gauges",
+    reason="measured at dx = 0.04 m (H = 1.25 dx): H_I = 0.0408 m, 18.3 % low (0.0454 m, "
+    "9.2 % low at 0.02 m): numerical dissipation between the paddle and the gauges",
 )
 def test_flap_height(flap):
     assert_checks(flap, startswith="incident")
@@ -77,8 +77,8 @@ def test_flap_height(flap):
 
 @pytest.mark.slow
 def test_piston_fine():
-    """At dx = 0.025 m (H = 4 dx): the incident height 7.2 % low, the wavelength 0.96 %
-    long, reflection 0.009."""
+    """At dx = 0.025 m (H = 4 dx): the incident height 6.7 % low, the wavelength 1.5 %
+    long, reflection 0.012."""
     res = run_piston(0.025)
     print(res.summary())
     assert_checks(res)
@@ -86,7 +86,7 @@ def test_piston_fine():
 
 @pytest.mark.slow
 def test_flap_fine():
-    """At dx = 0.02 m (H = 2.5 dx): the incident height 9.4 % low, the wavelength 0.77 %
+    """At dx = 0.02 m (H = 2.5 dx): the incident height 9.2 % low, the wavelength 0.88 %
     long."""
     res = run_flap(0.02)
     print(res.summary())
@@ -135,9 +135,8 @@ def test_focused_crest_time(focused):
 @pytest.mark.xfail(
     strict=True,
     reason="measured at dx = 0.05 m (A = 1 dx): the largest crest is at g0, 1 m before x_f "
-    "(crests 0.0402, 0.0397, 0.0381, 0.0360, 0.0340 m at 4-6 m; linear 0.0420, 0.0474, "
-    "0.05, 0.0474, 0.0420 m): numerical dissipation lowers them faster than the group "
-    "focuses",
+    "(0.0377 m at x_f; linear 0.0420, 0.0474, 0.05, 0.0474, 0.0420 m at 4-6 m): numerical "
+    "dissipation lowers the crests faster than the group focuses",
 )
 def test_focused_place(focused):
     assert_checks(focused, startswith="place of the largest crest")
@@ -145,8 +144,8 @@ def test_focused_place(focused):
 
 @pytest.mark.xfail(
     strict=True,
-    reason="measured at dx = 0.05 m (A = 1 dx): crest 0.0381 m at x_f, 23.8 % low, trough "
-    "-0.0280 m (linear -0.0398 m): numerical dissipation between the paddle and the focus",
+    reason="measured at dx = 0.05 m (A = 1 dx): crest 0.0377 m at x_f, 24.6 % low, trough "
+    "-0.0261 m (linear -0.0398 m): numerical dissipation between the paddle and the focus",
 )
 def test_focused_crest_height(focused):
     assert_checks(focused, startswith="crest height")
@@ -155,7 +154,7 @@ def test_focused_crest_height(focused):
 @pytest.mark.slow
 def test_focused_fine():
     """At dx = 0.025 m (A = 2 dx, about 5 minutes at 1 thread) the largest crest is at
-    x_f, at 9.960 s, and 0.0464 m (7.3 % low)."""
+    x_f, at 9.956 s, and 0.0478 m (4.5 % low)."""
     res = run_focused(0.025)
     print(res.summary())
     assert_checks(res)
@@ -163,8 +162,8 @@ def test_focused_fine():
 
 @pytest.mark.slow
 def test_solitary_fine():
-    """At dx = 0.025 m (H = 4 dx, about 4 minutes at 1 thread): c 0.11 % below
-    sqrt(g (h + H)), the crest 0.9 % high at the first gauge."""
+    """At dx = 0.025 m (H = 4 dx, about 4 minutes at 1 thread): c 0.004 % below
+    sqrt(g (h + H)), the crest 0.8 % high at the first gauge."""
     res = run_solitary(0.025)
     print(res.summary())
     assert_checks(res)
