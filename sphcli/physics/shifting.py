@@ -54,10 +54,10 @@ On by default (``numerics.shifting: 6``; 0 turns it off). Plain weakly compressi
 SPH turns a square lattice into clumps under sustained strain: the Taylor-Green
 vortex's kinetic energy then decays 128 % too fast at h = 1.5 dx, and within 0.10 %
 of the exact rate with A = 6 (its case header gives the other coefficients tried).
-D takes the largest speed of the set, not each particle's own (DualSPHysics'
-choice): with its own speed a particle at a stagnation point, where
-the strain clumps the lattice, is not shifted, and the vortex's E_k at t = 1 reads
-0.1854 of its start against the exact 0.2062 (nx = 50).
+D takes the largest speed of the set, not each particle's own (DualSPHysics' choice):
+with its own speed a particle at a stagnation point, where the strain clumps the
+lattice, is not shifted, and the vortex's E_k at t = 1 reads 0.1854 of its start
+against the exact 0.2062 (nx = 50).
 """
 
 from numba import njit, prange

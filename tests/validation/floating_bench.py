@@ -39,8 +39,11 @@ PERIOD_TOL = 0.02
 TENSION_TOL = 0.02
 TETHER_SETTLE = 1.0  # [s]
 SAMPLE = 0.005  # [s]
-REST_WINDOW = 0.5  # [s] the dense box at rest: its motion over the run's last REST_WINDOW
-REST_RANGE = 0.25  # [dx] ... stays within a quarter spacing of one height there
+# the dense box at rest over the run's last REST_WINDOW [s]: its mean speed there below
+# 0.01 m/s and its centre within REST_RANGE spacings of one height (the issue says only
+# "stays"; both bounds are this check's)
+REST_WINDOW = 0.5
+REST_RANGE = 0.25
 
 
 def _overrides(spacing: float | None) -> list[str]:

@@ -4,11 +4,13 @@
 #   tests/validation/analytic.py, VALIDATION.md section 1a).
 # a = 0.1 m (25 particles at spacing 0.004: the default suite; 50 at 0.002: validate.py).
 #   Tank 0.6 m long (Z = 6), so the front runs free until T > 3.
-# Scheme: the defaults but numerics.artificial_viscosity 0.05. At the default 0.01 the
-#   front is within 3.9 % (a/dx = 25) and 4.1 % (50) of the data, but its best time shift
-#   reaches the check's bound of 0.25 at a/dx = 50; at 0.05 it reads 4.1 % (shift 0.19)
-#   and 3.6 % (shift 0.24). (At h = 1.3 dx, the default before session 11: 4.2 % and
-#   3.6 %, shifts 0.21 and 0.245.)
+# Scheme: the defaults (particle shifting on): 4.0 % (a/dx = 25, best time shift 0.22)
+#   and 4.6 % (50, shift 0.25, the check's bound; worst at T = 1.21, the front ahead).
+#   Artificial viscosity 0.05, which this case set before shifting was on by default:
+#   4.0 % (0.21) and 3.5 % (0.25, the bound). Without shifting, at 0.05: 4.1 % (0.19)
+#   and 3.6 % (0.24); at 0.01 3.9 % and 4.1 %, the shift at the bound at a/dx = 50.
+#   (At h = 1.3 dx, the default before session 11: 4.2 % and 3.6 %, shifts 0.21 and
+#   0.245.)
 # Expected runtime: about 20 s at a/dx = 25, a few minutes at a/dx = 50 (to T = 3.2).
 # Look at: probes/front.csv, column max (the front is taken as max + dx/2, the edge of
 #   the front particle's volume).
@@ -44,5 +46,3 @@ output:
   interval: 0.02
 probes:
   - {name: front, type: extent, material: water, axis: x, interval: 0.002}
-numerics:
-  artificial_viscosity: 0.05
