@@ -186,7 +186,7 @@ def run_rise_sink(spacing: float | None = None) -> Result:
         )
     )
     # at rest: measured over a window, since a box resting on a floor of particles
-    # jitters (+-0.04 m/s, +-0.5 mm at dx = 0.02), so one sample of its speed is noise
+    # jitters (up to 0.07 m/s, 0.7 mm at dx = 0.02), so one sample of its speed is noise
     window = times > times[-1] - REST_WINDOW
     centre = s["dense"][window]
     drift = abs(float(centre[-1] - centre[0])) / REST_WINDOW
