@@ -5,19 +5,24 @@
 # the floor is held), with water 0.1 m deep and 0.2 m wide on one side, released at
 # rest (hydrostatic) at t = 0. Issue 13, validation 5: once settled, the tip should
 # deflect w0 L^4 / (30 E' I) = 28.6 mm (w0 = rho g L, E' = E / (1 - nu^2), I = t^3 / 12),
-# the Euler-Bernoulli cantilever under the triangular water load
-# (tests/validation/solid_bench.run_gate; scripts/validate.py --only elastic_gate).
+# the Euler-Bernoulli cantilever under the triangular water load. At that deflection
+# the geometry is not linear: the large-deflection cantilever under the water's
+# follower load reaches 31.6 mm (+10.6 %) with its tip 5.8 mm under the water, so the
+# water spills and the check compares with the large-deflection value at the level the
+# run settles to (tests/validation/solid_bench.run_gate; scripts/validate.py --only
+# elastic_gate).
 # Measured at dx = 1.25 mm (4 particles across the plate): the tip swings between 33 and
 #   58 mm after its first overshoot and averages 47.5 mm over t = 0.1-0.6 s, while water
 #   spills over the bent tip (the plate is as tall as the water) and the level far from
 #   the plate falls to 0.079 m and sloshes back to 0.089 m (mean 0.0857 m; 710 particles
-#   leave the domain); the linear reference at that level is 15.9 mm. The validation
-#   fails by a factor of three, and the cause is known: at the default scheme an SPH
-#   plate 4 particles thick bends 1.6 times too far under a static load (the same plate
-#   dry under its own weight times 5: +63 % at 4 across, +17 % at 8; the cantilever's
-#   period, +18 % at 5 across, +4.5 % at 10), so 5 % needs about 15 particles across,
-#   dx = 0.33 mm and 150,000 particles here. What would close it is a solid operator
-#   accurate at a few particles across the thickness (issue 13's note).
+#   leave the domain); the large-deflection reference at that level is 16.4 mm (linear
+#   16.0 mm). The validation fails by a factor of three (+189 %, from that run's mean;
+#   +198 % against the linear value), and the cause is known: at the default scheme an
+#   SPH plate 4 particles thick bends 1.6 times too far under a static load (the same
+#   plate dry under its own weight times 5: +63 % at 4 across, +17 % at 8; the
+#   cantilever's period, +18 % at 5 across, +4.5 % at 10), so 5 % needs about 15
+#   particles across, dx = 0.33 mm and 150,000 particles here. What would close it is a
+#   solid operator accurate at a few particles across the thickness (issue 13's note).
 # Runtime: dt = cfl h / c_l = 3.7e-6 s (c_l = 110.6 m/s), 14,000 particles, 164,000
 #   steps to 0.6 s: 21 minutes on 1 thread.
 # Look at: the tip (probe `tip`: the plate's largest x), the water level (gauge `level`),

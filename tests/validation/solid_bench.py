@@ -8,6 +8,7 @@ import math
 import time
 
 import numpy as np
+from scipy.integrate import solve_bvp
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
@@ -584,7 +585,7 @@ def run_taylor_bar(spacing: float = 0.0008) -> Result:
 
 
 GATE_CASE = HERE.parent.parent / "cases" / "elastic_gate_2d.yaml"
-GATE_TOL = 0.05  # issue 13: tip deflection within 5 % of the triangular-load cantilever
+GATE_TOL = 0.05  # issue 13: tip deflection within 5 % of the cantilever under the water
 GATE_WINDOW = 0.1  # [s]: the deflection and water level are averaged from here to the end
 GATE_SAMPLE = 0.001  # [s] between samples
 
@@ -602,6 +603,47 @@ def gate_deflection(depth: float, length: float, thickness: float, mat, rho_w: f
     return rho_w * 9.81 * (span * a**4 / 4.0 - a**5 / 20.0) / (6.0 * e_plane * inertia)
 
 
+def gate_deflection_large(
+    depth: float, length: float, thickness: float, mat, rho_w: float
+) -> tuple[float, float]:
+    """(tip deflection [m], tip height [m]) of the same cantilever as ``gate_deflection``
+    with its geometry nonlinear (the elastica, inextensible, plane strain): along the arc
+    length s from the foot, with theta the plate's angle from the vertical (towards the
+    dry side), r = (x, y), F the resultant of the load beyond s and M its moment about
+    r(s),
+
+        x' = sin theta,  y' = cos theta,  E' I theta' = -M,
+        F' = -p(y) n,  M' = -(x' F_y - y' F_x),  n = (cos theta, -sin theta),
+
+    with theta = 0 at the clamped foot and F = M = 0 at the tip. The water pushes on the
+    bent plate normal to it (a follower load) with p(y) = rho_w g (a - y) at the height y
+    the plate has now, a smooth ramp 10 um wide standing in for max(a - y, 0) at the
+    waterline. Small loads give ``gate_deflection`` (tests/unit/test_gate_reference.py);
+    at the issue's nominal a = L = 0.1 m the plate reaches 1.106 times the linear value
+    and its tip drops 5.8 mm below the water."""
+    e_plane = mat.youngs_modulus / (1.0 - mat.poisson_ratio**2)
+    stiffness = e_plane * thickness**3 / 12.0
+
+    def rates(s, y):
+        _, height, theta, fx, fy, moment = y
+        below = depth - height
+        p = rho_w * 9.81 * 0.5 * (below + np.sqrt(below * below + 1e-10))
+        sin, cos = np.sin(theta), np.cos(theta)
+        return np.vstack([sin, cos, -moment / stiffness, -p * cos, p * sin, -(sin * fy - cos * fx)])
+
+    def ends(foot, tip):
+        return np.array([foot[0], foot[1], foot[2], tip[3], tip[4], tip[5]])
+
+    s = np.linspace(0.0, length, 401)
+    guess = np.zeros((6, s.size))
+    guess[1] = s
+    sol = solve_bvp(rates, ends, s, guess, tol=1e-8, max_nodes=1_000_000)
+    if not sol.success:
+        raise RuntimeError(f"the elastica did not converge: {sol.message}")
+    tip = sol.sol(length)
+    return float(tip[0]), float(tip[1])
+
+
 def run_gate(spacing: float = 0.00125) -> Result:
     """Validation 5 of issue 13 (cases/elastic_gate_2d.yaml): an elastic plate clamped
     at its foot, 0.1 m tall and 5 mm thick (E 10 MPa, nu 0.3, rho 1100, plane strain),
@@ -609,8 +651,11 @@ def run_gate(spacing: float = 0.00125) -> Result:
     plate's largest x less its initial one, the water level the case's gauge far from
     the plate; both are averaged over ``GATE_WINDOW`` to the end (the plate swings about
     its loaded shape and water spills over its tip, so it does not settle). Check: the
-    mean deflection against ``gate_deflection`` at the mean level, within 5 %; the value
-    at the nominal 0.1 m is reported beside it."""
+    mean deflection against the large-deflection cantilever (``gate_deflection_large``)
+    at the mean level, within 5 %. The plate deflects by a fifth to a third of its
+    height, where the linear value (``gate_deflection``, the issue's w0 L^4 / (30 E' I)
+    at 0.1 m) is 3 % low at the run's level and 10 % low at 0.1 m; both are reported
+    beside it."""
     case = load_case(GATE_CASE, overrides=[f"particles.spacing={spacing}"])
     start = time.perf_counter()
     run = Runner(case)
@@ -628,7 +673,8 @@ def run_gate(spacing: float = 0.00125) -> Result:
     mean_level = float(levels[window].mean())
     mat = case.materials["rubber"]
     rho_w = case.materials["water"].density
-    reference = gate_deflection(mean_level, 0.1, 0.005, mat, rho_w)
+    reference, _ = gate_deflection_large(mean_level, 0.1, 0.005, mat, rho_w)
+    linear = gate_deflection(mean_level, 0.1, 0.005, mat, rho_w)
     nominal = gate_deflection(0.1, 0.1, 0.005, mat, rho_w)
     result = Result("elastic gate", f"dx={spacing:g}", runtime=time.perf_counter() - start)
     result.checks.append(
@@ -639,13 +685,14 @@ def run_gate(spacing: float = 0.00125) -> Result:
             "%",
             f"mean tip deflection {1e3 * mean_tip:.2f} mm over t >= {GATE_WINDOW} s (range"
             f" {1e3 * tips[window].min():.1f} to {1e3 * tips[window].max():.1f} mm) against"
-            f" {1e3 * reference:.2f} mm at the mean water level {mean_level:.4f} m"
-            f" ({1e3 * nominal:.2f} mm at 0.1 m)",
+            f" {1e3 * reference:.2f} mm at the mean water level {mean_level:.4f} m (linear"
+            f" {1e3 * linear:.2f} mm; {1e3 * nominal:.2f} mm at 0.1 m)",
         )
     )
     result.series = {"time [s]": times, "tip deflection [m]": tips, "water level [m]": levels}
     result.info = {
-        "reference at 0.1 m [m]": nominal,
+        "linear reference at the mean level [m]": linear,
+        "linear reference at 0.1 m [m]": nominal,
         "particles lost (spilled past the domain)": int(run.count0 - len(run.state.fluid["mass"])),
     }
     return result
