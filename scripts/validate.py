@@ -431,10 +431,16 @@ def _plot_gate(res, ax):
     t = s["time [s]"]
     ax.plot(t, 1e3 * s["tip deflection [m]"], label="SPH tip deflection")
     ax.axhline(
-        1e3 * res.info["reference at 0.1 m [m]"],
+        1e3 * res.info["large-deflection reference at the mean level [m]"],
         color="k",
         ls="--",
-        label="cantilever, triangular load (0.1 m)",
+        label="large-deflection cantilever (mean level)",
+    )
+    ax.axhline(
+        1e3 * res.info["linear reference at 0.1 m [m]"],
+        color="k",
+        ls=":",
+        label="linear cantilever, triangular load (0.1 m)",
     )
     ax.axvline(solid.GATE_WINDOW, color="0.5", lw=0.5)
     ax.set_xlabel("t [s]")

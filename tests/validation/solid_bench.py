@@ -691,6 +691,7 @@ def run_gate(spacing: float = 0.00125) -> Result:
     )
     result.series = {"time [s]": times, "tip deflection [m]": tips, "water level [m]": levels}
     result.info = {
+        "large-deflection reference at the mean level [m]": reference,
         "linear reference at the mean level [m]": linear,
         "linear reference at 0.1 m [m]": nominal,
         "particles lost (spilled past the domain)": int(run.count0 - len(run.state.fluid["mass"])),
