@@ -14,10 +14,13 @@
 # Expected runtime: about 3 minutes on two cores (30,858 steps to t = 19 s).
 # Scheme: the defaults, with the material's sound_speed 20 m/s (9 sqrt(g h)),
 #   particles.smoothing_ratio 2.0 and the artificial viscosity off. At the default
-#   smoothing ratio 1.3 the waves run 6.5-8 % long (L = 3.01-3.06 m at 0.05 m and
-#   0.025 m, not converging) and a sloshing tank of the same k rings at T = 1.416 s
-#   instead of 1.5 s at 0.025 m and 0.0125 m alike; at 2.0 the wavelength is within
-#   1.1 % and the sloshing period within 3 %. The default artificial viscosity (0.01)
+#   smoothing ratio 1.5 the wavelength is within 0.9 % at this spacing but the waves
+#   lose more height (the piston's validation: -9.8 % by the gauges against -6.7 % at
+#   2.0; tests/validation/waves/piston_flume.yaml). At 1.3, the default before issue 11,
+#   they ran 6.5-8 % long (L = 3.01-3.06 m at 0.05 m and 0.025 m, not converging) and a
+#   sloshing tank of the same k rang at T = 1.416 s instead of 1.5 s at 0.025 m and
+#   0.0125 m alike; at 2.0 the wavelength is within 1.1 % and the sloshing period within
+#   3 %. The default artificial viscosity (0.01)
 #   damps the waves as a viscosity alpha h c / (2 (d + 2)) = 2.5e-3 m^2/s: with it the
 #   incident height read 13.8 % low, without it 7.2 % (the validation's header); the
 #   price is particle-scale noise in the velocity (the gallery's speckle).

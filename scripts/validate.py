@@ -14,7 +14,7 @@ rise_and_sink, rigid_collision, tendon_in_air, tendon_in_water;
 grains (grains_bench.py): grain_settling, grain_impact, grain_periodic_momentum,
 grain_packed_bed;
 wave makers and damping zones (wave_bench.py): wave_piston, wave_flap, wave_forcing,
-wave_solitary, wave_focused.
+wave_standing, wave_solitary, wave_focused.
 ``--quick`` runs the coarse resolutions of the default test suite (and SPHERIC 2 at
 0.05 m to t = 1.5 s). Writes DIR/report.md (one row per check: benchmark, resolution,
 measured error, tolerance, pass/fail) and one PNG per benchmark (simulation against
@@ -178,6 +178,10 @@ BENCHMARKS = {
     "wave_forcing": (
         lambda: [waves.run_forcing(0.05), waves.run_forcing(0.025)],
         lambda: waves.run_forcing(0.05),
+    ),
+    "wave_standing": (
+        lambda: [waves.run_standing(0.05), waves.run_standing(0.025)],
+        lambda: waves.run_standing(0.05),
     ),
     "wave_solitary": (
         lambda: [waves.run_solitary(0.05), waves.run_solitary(0.025)],
@@ -533,6 +537,14 @@ def plot(res, path: Path) -> bool:
     elif b.startswith("wave_flume"):
         fig, ax = plt.subplots(figsize=(7, 4))
         _plot_waves(res, ax)
+    elif b == "standing_wave":
+        fig, ax = plt.subplots(figsize=(7, 4))
+        s = res.series
+        ax.plot(s["t"], s["kinetic"], lw=0.8, label="kinetic energy (SPH)")
+        ax.plot(*s["peaks"], "k.", label="its peaks (decay rate fitted to them)")
+        ax.set_xlabel("t after the wave is imposed [s]")
+        ax.set_ylabel("kinetic energy [J/m]")
+        ax.legend(fontsize=7)
     elif b.startswith(("floating", "rising", "hanging", "tethered")):  # collision: no plot
         fig, ax = plt.subplots(figsize=(7, 4))
         _plot_floating(res, ax)

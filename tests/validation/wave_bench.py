@@ -176,6 +176,82 @@ def run_flap(spacing: float | None = None) -> Result:
     return run_flume("flap_flume", spacing)
 
 
+# ------------------------------------------------------------------ standing wave
+#
+# A linear standing wave in a periodic tank one wavelength long (waves/standing_tank.yaml
+# has the set-up): its period against linear dispersion, and the decay rate of its
+# amplitude, which is the scheme's own dissipation of a gravity wave.
+
+STANDING_AMPLITUDE = 0.05  # A [m]
+STANDING_WAVENUMBER = 2.22298  # k [1/m]: one wavelength in the tank
+STANDING_DEPTH = 0.5  # h [m]
+STANDING_SETTLE = 5.0  # [s] at rest before the wave's velocity is imposed
+STANDING_PERIODS = 10
+STANDING_SAMPLES = 40  # kinetic-energy samples per period
+PERIOD_TOL = 0.03  # |T - T_linear| / T_linear, the wavelength's tolerance
+
+
+def run_standing(spacing: float | None = None) -> Result:
+    """The standing wave of waves/standing_tank.yaml at ``spacing``: settled at rest,
+    given the linear wave's velocity, then sampled; the period within 3 % of linear
+    dispersion, and the amplitude's decay rate reported."""
+    overrides = [] if spacing is None else [f"particles.spacing={spacing}"]
+    case = load("waves", "standing_tank", overrides)
+    start = time.perf_counter()
+    run = Runner(case)
+    k, depth, amp = STANDING_WAVENUMBER, STANDING_DEPTH, STANDING_AMPLITUDE
+    omega = math.sqrt(9.81 * k * math.tanh(k * depth))
+    period = 2.0 * math.pi / omega
+    run.run_to(STANDING_SETTLE)
+    fluid = run.state.fluid
+    x = fluid["x"]
+    # heights above the bed, the settled surface (its top particles' centres dx / 2
+    # below it) taken as z = h
+    z = np.clip(x[:, 1] - (x[:, 1].max() + 0.5 * case.particles.spacing - depth), 0.0, None)
+    speed = amp * omega / math.sinh(k * depth)
+    fluid["v"][:, 0] = -speed * np.cosh(k * z) * np.sin(k * x[:, 0])
+    fluid["v"][:, 1] = speed * np.sinh(k * z) * np.cos(k * x[:, 0])
+    kinetic0 = 0.5 * float((fluid["mass"] * (fluid["v"] ** 2).sum(axis=1)).sum())
+    energy = 0.25 * case.materials["water"].density * 9.81 * amp**2 * (2.0 * math.pi / k)
+    t0 = run.state.time
+    times = t0 + period / STANDING_SAMPLES * np.arange(1, STANDING_PERIODS * STANDING_SAMPLES + 1)
+    kinetic = []
+    for t in times:
+        run.run_to(float(t))
+        v = run.state.fluid["v"]
+        kinetic.append(0.5 * float((run.state.fluid["mass"] * (v * v).sum(axis=1)).sum()))
+    kinetic = np.array(kinetic)
+    # the kinetic energy peaks twice a period (where the surface is flat, at t = j T / 2):
+    # its largest sample within a quarter period of each, refined by a parabola
+    half = STANDING_SAMPLES // 2
+    elapsed = times - t0
+    vertices = []
+    for j in range(1, STANDING_PERIODS * 2):
+        window = slice(j * half - half // 2 - 1, j * half + half // 2 - 1)
+        vertices.append(_vertex(elapsed, kinetic, window.start + int(np.argmax(kinetic[window]))))
+    peak_t, peak_e = (np.array(v) for v in zip(*vertices, strict=True))
+    measured = 2.0 * (peak_t[-1] - peak_t[0]) / (len(peak_t) - 1)
+    gamma = -0.5 * float(np.polyfit(peak_t, np.log(peak_e), 1)[0])
+    res = Result(
+        "standing_wave", f"dx={case.particles.spacing:g}", runtime=time.perf_counter() - start
+    )
+    res.checks.append(
+        Check(
+            "period (kinetic-energy peaks)",
+            abs(measured / period - 1.0),
+            PERIOD_TOL,
+            detail=f"T = {measured:.4f} s, linear dispersion {period:.4f} s",
+        )
+    )
+    res.series = {"t": elapsed, "kinetic": kinetic, "peaks": (peak_t, peak_e)}
+    res.info = {
+        "amplitude decay rate gamma [1/s]": f"{gamma:.4f} (the height falls by"
+        f" {100 * (1 - math.exp(-gamma * period)):.1f} % a period)",
+        "kinetic energy imposed / linear theory's wave energy": f"{kinetic0 / energy:.3f}",
+    }
+    return res
+
+
 # ------------------------------------------------------- solitary wave, focused group
 #
 # One solitary wave (Goring's piston; Goring, "Tsunamis: the propagation of long waves

@@ -19,6 +19,18 @@ paddle at both spacings and falls by 2.3 % per metre beyond at 0.05 m, 0.6 % at 
 H_I against -12.6 %): shifting off -15.1 %, shifting 12 -12.1 %, density diffusion
 0.02 -14.9 % and 0.2 -13.2 %, the symplectic integrator -13.2 %, h = 1.5 dx -17.7 %
 (its wavelength then 1.9 % long, within the 3 %).
+A standing wave in a periodic tank (waves/standing_tank.yaml: one wavelength of the
+piston's wave, A = 1 dx at 0.05 m, settled before the wave is imposed) isolates that
+dissipation: its period is within 0.8 % of linear dispersion and its amplitude decays at
+0.034 1/s (4.9 % a period). Measured with it (session 15, the same within about 10 %
+unless said): with shifting off, on mDBC walls, at cfl 0.1, at c = 40 m/s, and at half
+or twice the amplitude, so the loss is linear and is not the time step's, the walls' or
+shifting's; at h = 2 dx, or at dx = 0.025 m, it is about half. Against the still tank's,
+the wave's total energy (kinetic, potential and compression) falls by 9-10 J/m of its
+17 J/m over 8 periods, with shifting on or off. Without density diffusion the scheme is
+unstable here (the energy grows a hundredfold within three periods, on either wall
+kind), and with less of it the wave loses more (delta = 0.02: +10 %): the loss goes
+with the particle noise that the density diffusion holds down.
 Goring's solitary wave (H/h = 0.2) keeps its celerity within 3 % of sqrt(g (h + H))
 and its crest within 10 % of H at both resolutions; a focused group (A = 0.05 m) peaks
 on time at both, at x_f and within 15 % of A only at 0.025 m. The xfail reasons give
@@ -26,7 +38,14 @@ the numbers, measured at the default scheme (particle shifting on; session 13)."
 
 import pytest
 from validation_bench import assert_checks
-from wave_bench import run_flap, run_focused, run_forcing, run_piston, run_solitary
+from wave_bench import (
+    run_flap,
+    run_focused,
+    run_forcing,
+    run_piston,
+    run_solitary,
+    run_standing,
+)
 
 
 def _ran(runner):
@@ -109,6 +128,14 @@ def test_forcing_zone_leaves_no_reflection(forcing):
 
 def test_forcing_zone_height(forcing):
     assert_checks(forcing, startswith="incident")
+
+
+def test_standing_wave_period():
+    """One wavelength of the piston's wave standing in a periodic tank (waves/standing_tank
+    .yaml): its period within 3 % of linear dispersion; the summary gives the decay rate
+    of its amplitude, the scheme's own dissipation (the module docstring)."""
+    res = _ran(run_standing)
+    assert_checks(res)
 
 
 # Goring's solitary wave (h = 0.5 m, H = 0.1 m, waves/solitary_flume.yaml) and a focused
