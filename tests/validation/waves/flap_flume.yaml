@@ -11,11 +11,11 @@
 #   (Goda & Suzuki, pairs g0-g1 and g1-g2) and the wavelength (phases of g0 and g2).
 # Scheme: the defaults, the material's sound_speed 20 m/s (10 sqrt(g h)) and
 #   particles.smoothing_ratio 2.0: at the default 1.5 the wavelength is within the 3 %
-#   (piston +1.9 % at 0.05 m, +0.9 % at 0.025 m; flap +2.3 % at 0.04 m), but the
-#   numerical dissipation is larger: the incident height reads -17.7 % at 0.05 m and
-#   -9.8 % at 0.025 m (piston) and -28.3 % at 0.04 m (flap), against -12.6 %, -6.7 %
-#   and -18.3 % at 2.0 (session 15; standing_tank.yaml's wave decays about twice as
-#   fast at 1.5 as at 2.0). At 1.3, the default before issue 11, the waves ran 6.5-10 %
+#   (piston +1.9 % at 0.05 m, +0.9 % at 0.025 m; flap +2.3 % at 0.04 m, +1.7 % at
+#   0.02 m), but the numerical dissipation is larger: the incident height reads
+#   -17.7 % and -9.8 % (piston), -28.3 % and -15.5 % (flap), against -12.6 %, -6.7 %,
+#   -18.3 % and -9.2 % at 2.0 (session 15; standing_tank.yaml's wave decays about
+#   twice as fast at 1.5 as at 2.0). At 1.3, the default before issue 11, the waves ran 6.5-10 %
 #   long at both resolutions (piston L = 3.01 m at 0.05 m, 3.06 m at 0.025 m; flap
 #   1.615 m at 0.04 m, 1.619 m at 0.02 m), an error of the kernel width that did not
 #   fall with the spacing (cases/wave_flume_2d.yaml: the sloshing check).
