@@ -16,10 +16,10 @@
 #   0.02 m), but the numerical dissipation is larger: the incident height reads
 #   -17.7 % and -9.8 % (piston), -28.3 % and -15.5 % (flap), against -12.6 %, -6.7 %,
 #   -18.3 % and -9.2 % at 2.0 (session 15; standing_tank.yaml's wave decays about
-#   twice as fast at 1.5 as at 2.0). At 1.3, the default before issue 11, the waves ran 6.5-10 %
-#   long at both resolutions (piston L = 3.01 m at 0.05 m, 3.06 m at 0.025 m; flap
-#   1.615 m at 0.04 m, 1.619 m at 0.02 m), an error of the kernel width that did not
-#   fall with the spacing (cases/wave_flume_2d.yaml: the sloshing check).
+#   twice as fast at 1.5 as at 2.0). At 1.3, the default before issue 11, the waves
+#   ran 6.5-10 % long at both resolutions (piston L = 3.01 m at 0.05 m, 3.06 m at
+#   0.025 m; flap 1.615 m at 0.04 m, 1.619 m at 0.02 m), an error of the kernel width
+#   that did not fall with the spacing (cases/wave_flume_2d.yaml: the sloshing check).
 #   Artificial viscosity off (numerics.artificial_viscosity 0): the default alpha = 0.01
 #   acts as a viscosity nu = alpha h c / (2 (d + 2)) = 2.5e-3 m^2/s here, which damps a
 #   wave as exp(-2 nu k^2 t) (less, as it acts on approaching pairs only), up to a tenth
