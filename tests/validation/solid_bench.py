@@ -652,7 +652,7 @@ def run_gate(spacing: float = 0.00125) -> Result:
     the plate; both are averaged over ``GATE_WINDOW`` to the end (the plate swings about
     its loaded shape and water spills over its tip, so it does not settle). Check: the
     mean deflection against the large-deflection cantilever (``gate_deflection_large``)
-    at the mean level, within 5 %. The plate deflects by a fifth to a third of its
+    at the mean level, within 5 %. The plate deflects by a sixth to a third of its
     height, where the linear value (``gate_deflection``, the issue's w0 L^4 / (30 E' I)
     at 0.1 m) is 3 % low at the run's level and 10 % low at 0.1 m; both are reported
     beside it."""
