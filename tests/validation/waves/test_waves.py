@@ -22,7 +22,7 @@ H_I against -12.6 %): shifting off -15.1 %, shifting 12 -12.1 %, density diffusi
 A standing wave in a periodic tank (waves/standing_tank.yaml: one wavelength of the
 piston's wave, A = 1 dx at 0.05 m, settled before the wave is imposed) isolates that
 dissipation: its period is within 0.8 % of linear dispersion and its amplitude decays at
-0.034 1/s (4.9 % a period). Measured with it (session 15, the same within about 15 %
+0.034 1/s (4.9 % a period; at 0.025 m, 0.3 % and 0.021 1/s). Measured with it (session 15, the same within about 15 %
 unless said): with shifting off, on mDBC walls, at cfl 0.1, at c = 40 m/s, and at half
 or twice the amplitude, so the loss is linear and is not the time step's, the walls' or
 shifting's; at h = 2 dx, or at dx = 0.025 m, it is about half. Against the still tank's,
