@@ -132,9 +132,10 @@ def test_forcing_zone_height(forcing):
 
 
 def test_standing_wave_period():
-    """One wavelength of the piston's wave standing in a periodic tank (waves/standing_tank
-    .yaml): its period within 3 % of linear dispersion; the summary gives the decay rate
-    of its amplitude, the scheme's own dissipation (the module docstring)."""
+    """One wavelength of the piston's wave standing in a periodic tank
+    (waves/standing_tank.yaml): its period within 3 % of linear dispersion; the summary
+    gives the decay rate of its amplitude, the scheme's own dissipation (the module
+    docstring)."""
     res = _ran(run_standing)
     assert_checks(res)
 
