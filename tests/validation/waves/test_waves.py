@@ -20,18 +20,21 @@ H_I against -12.6 %): shifting off -15.1 %, shifting 12 -12.1 %, density diffusi
 0.02 -14.9 % and 0.2 -13.2 %, the symplectic integrator -13.2 %, h = 1.5 dx -17.7 %
 (its wavelength then 1.9 % long, within the 3 %).
 A standing wave in a periodic tank (waves/standing_tank.yaml: one wavelength of the
-piston's wave, A = 1 dx at 0.05 m, settled before the wave is imposed) isolates that
-dissipation: its period is within 0.8 % of linear dispersion and its amplitude decays at
-0.034 1/s (4.9 % a period; at 0.025 m, 0.3 % and 0.021 1/s). Measured with it (session
-15, the same within about 15 % unless said): with shifting off, on mDBC walls, at cfl
-0.1, at c = 40 m/s, and at half or twice the amplitude, so the loss is linear and is not
-the time step's, the walls' or shifting's; at h = 2 dx it is 0.6 of it (from an
-unsettled start), as at dx = 0.025 m. Against the still tank's, the wave's total energy
-(kinetic, potential and compression) falls by 9-10 J/m of its 17 J/m over 8 periods,
-with shifting on or off. Without density diffusion the scheme is unstable here (the
-energy grows a hundredfold within three periods, on either wall kind), and with less of
-it the wave loses more (delta = 0.02: +10 %): the loss goes with the particle noise that
-the density diffusion holds down.
+piston's wave, A = 1 dx at 0.05 m, settled before the wave is imposed) measures the
+scheme's dissipation of a free wave, with no paddle or beach: its period is within 0.8 %
+of linear dispersion and its amplitude decays at 0.034 1/s (4.9 % a period; at 0.025 m,
+0.3 % and 0.021 1/s). Measured with it (session 15, the same within about 15 % unless
+said): with shifting off, on mDBC walls, at cfl 0.1, at c = 40 m/s, and at half or twice
+the amplitude, so the loss is linear and is not the time step's, the walls' or
+shifting's; at h = 2 dx it is 0.6 of it (from an unsettled start), as at dx = 0.025 m.
+Against the still tank's, the wave's total energy (kinetic, potential and compression)
+falls by 9-10 J/m of its 17 J/m over 8 periods, with shifting on or off. Without density
+diffusion the scheme is unstable here (the energy grows a hundredfold within three
+periods, on either wall kind), and with less of it the wave loses more (delta = 0.02:
++10 %): the loss goes with the particle noise that the density diffusion holds down. The
+flumes need not follow it lever by lever: with the cubic spline at 1.5 dx the standing
+wave decays more slowly (0.027 against 0.041 1/s, unsettled start) but the piston's wave
+reads -26.5 % by the gauges.
 Goring's solitary wave (H/h = 0.2) keeps its celerity within 3 % of sqrt(g (h + H))
 and its crest within 10 % of H at both resolutions; a focused group (A = 0.05 m) peaks
 on time at both, at x_f and within 15 % of A only at 0.025 m. The xfail reasons give
