@@ -3,8 +3,8 @@
 # 1.2687 s, the hydrostatic period without added mass) in 1 m of water, released with its
 # bottom 20 % of d (0.08 m) above equilibrium. Its heave period must be at least T0 and
 # within 30 % of it (added mass lengthens it). A deep box: a shallow one's added mass
-# in 2D is larger than its own mass (the 0.3 x 0.2 box of box.yaml, d = 0.1 m, heaves
-# at 1.0 s, 1.58 T0).
+# in 2D is larger than its own mass (a 0.3 x 0.2 box, d = 0.1 m, as box.yaml's was,
+# heaves at 1.0 s, 1.58 T0).
 name: floating_heave
 dimensions: 2
 domain:
