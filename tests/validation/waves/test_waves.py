@@ -28,13 +28,13 @@ said): with shifting off, on mDBC walls, at cfl 0.1, at c = 40 m/s, and at half 
 the amplitude, so the loss is linear and is not the time step's, the walls' or
 shifting's; at h = 2 dx it is 0.6 of it (from an unsettled start), as at dx = 0.025 m.
 Against the still tank's, the wave's total energy (kinetic, potential and compression)
-falls by 9-10 J/m of its 17 J/m over 8 periods, with shifting on or off. Without density
-diffusion the scheme is unstable here (the energy grows a hundredfold within three
-periods, on either wall kind), and with less of it the wave loses more (delta = 0.02:
-+10 %): the loss goes with the particle noise that the density diffusion holds down. The
-flumes need not follow it lever by lever: with the cubic spline at 1.5 dx the standing
-wave decays more slowly (0.027 against 0.041 1/s, unsettled start) but the piston's wave
-reads -26.5 % by the gauges.
+falls by 9-10 J/m of its 17 J/m over 8 periods on mDBC walls, with shifting on or off.
+Without density diffusion the scheme is unstable here (the energy grows a hundredfold
+within three periods, on either wall kind), and with less of it the wave loses more
+(delta = 0.02: +10 %): the loss goes with the particle noise that the density diffusion
+holds down. The flumes need not follow it lever by lever: with the cubic spline at 1.5
+dx the standing wave decays more slowly (0.027 against 0.041 1/s, unsettled start) but
+the piston's wave reads -26.5 % by the gauges.
 Goring's solitary wave (H/h = 0.2) keeps its celerity within 3 % of sqrt(g (h + H))
 and its crest within 10 % of H at both resolutions; a focused group (A = 0.05 m) peaks
 on time at both, at x_f and within 15 % of A only at 0.025 m. The xfail reasons give
