@@ -1541,7 +1541,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--cases",
         default="a,n,k,m,h,r,b,c,g,p,s,e,d,f",
-        help="cases to run, comma-separated (a,m,h,r,b,c,g,p,s,d,f)",
+        help="cases to run, comma-separated (the module docstring describes each)",
     )
     ap.add_argument("--json", type=Path, help="write the records and derived numbers here")
     ap.add_argument("--stability", action="store_true", help="also run case a to t = 2 s")
