@@ -1,7 +1,7 @@
 #!/usr/bin/env python
 """Benchmarks of the sphcli solver (issue 5), against the yardstick of the same run.
 
-usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,n,k,m,h,r,b,c,g,p,s,e,d,f]
+usage: python scripts/bench.py [--quick] [--threads 1,2] [--cases a,n,k,j,m,h,r,b,c,g,p,s,e,d,f]
                                [--json FILE] [--stability] [--no-startup] [--no-tts]
                                [--loop-seconds S]
 
@@ -17,6 +17,9 @@ Cases
      a's is the cost of the defaults (target: at most 1.5)
   k  case n without particle shifting (``numerics.shifting: 0``): case n's step cost
      against it is the cost of shifting
+  j  case n with delta-SPH's renormalised pressure gradient
+     (``numerics.density_diffusion_correction: renormalised``): its step cost against
+     case n's is the cost of the gradient's pass (physics/fluid.py)
   m  case a on mDBC walls (physics/boundary.py ``mdbc``): its step cost against case
      a's is the cost of the ghost-node density
   h  case a with heat on: the column at 350 K, the tank's walls held at 300 K; its
@@ -209,6 +212,16 @@ def case_k(dx: float, end: float = 2.0) -> dict:
     data["name"] = "bench_dam_break_2d_no_shifting"
     data["description"] = "benchmark case k: case n without particle shifting"
     data["numerics"] = {"shifting": 0.0}
+    return data
+
+
+def case_j(dx: float, end: float = 2.0) -> dict:
+    """Case n with delta-SPH's renormalised pressure gradient; against case n, the cost
+    of its pass (physics/fluid.py)."""
+    data = case_n(dx, end)
+    data["name"] = "bench_dam_break_2d_renormalised_diffusion"
+    data["description"] = "benchmark case j: case n with renormalised delta-SPH"
+    data["numerics"] = {"density_diffusion_correction": "renormalised"}
     return data
 
 
@@ -469,6 +482,7 @@ CASE_BUILDERS = {
     "a": case_a,
     "n": case_n,
     "k": case_k,
+    "j": case_j,
     "m": case_m,
     "h": case_h,
     "r": case_r,
@@ -482,11 +496,12 @@ CASE_BUILDERS = {
     "f": case_f,
 }
 #: the cases in two dimensions
-TWO_D_CASES = ("a", "n", "k", "m", "h", "r")
+TWO_D_CASES = ("a", "n", "k", "j", "m", "h", "r")
 CASE_TITLES = {
     "a": "2D dam break (PySPH)",
     "n": "2D dam break, default scheme",
     "k": "2D dam break, default scheme without shifting",
+    "j": "2D dam break, default scheme, renormalised delta-SPH",
     "m": "2D dam break on mDBC walls",
     "h": "2D dam break with heat",
     "r": "2D dam break with a floating box",
@@ -507,6 +522,7 @@ SIZES = {
         "a": [("a", "dx=0.01", 0.01, 23_618)],
         "n": [("n", "dx=0.01", 0.01, 23_618)],
         "k": [("k", "dx=0.01", 0.01, 23_618)],
+        "j": [("j", "dx=0.01", 0.01, 23_618)],
         "m": [("m", "dx=0.01", 0.01, 23_618)],
         "h": [("h", "dx=0.01", 0.01, 23_618)],
         "r": [("r", "dx=0.01", 0.01, 24_062)],
@@ -527,6 +543,7 @@ SIZES = {
         "a": [("a", "dx=0.02", 0.02, 6_818)],
         "n": [("n", "dx=0.02", 0.02, 6_818)],
         "k": [("k", "dx=0.02", 0.02, 6_818)],
+        "j": [("j", "dx=0.02", 0.02, 6_818)],
         "m": [("m", "dx=0.02", 0.02, 6_818)],
         "h": [("h", "dx=0.02", 0.02, 6_818)],
         "r": [("r", "dx=0.02", 0.02, 7_022)],
@@ -1366,6 +1383,12 @@ def analyse(result: dict, max_threads: int) -> None:
     if rn and rk and rn.get("particle_steps_per_second") and rk.get("particle_steps_per_second"):
         ratio = rk["particle_steps_per_second"] / rn["particle_steps_per_second"]
         target(f"n: step cost with shifting / case k ({t} thr)", "-", ratio, True, ".3f")
+    rj = rec("j", t)
+    if rn and rj and rn.get("particle_steps_per_second") and rj.get("particle_steps_per_second"):
+        ratio = rn["particle_steps_per_second"] / rj["particle_steps_per_second"]
+        target(
+            f"j: step cost with renormalised delta-SPH / case n ({t} thr)", "-", ratio, True, ".3f"
+        )
     rg = rec("g", t)
     if rg and rg.get("breakdown") and rg.get("loop_seconds"):
         coupling = rg["breakdown"]["grains"]["seconds"]

@@ -428,6 +428,7 @@ def build_config(case: Case) -> SolverConfig:
         gravity_ramp=num.gravity_ramp,
         shifting=num.shifting,
         morris_viscosity=num.viscous_term == "morris",
+        renormalised_diffusion=num.density_diffusion_correction == "renormalised",
         motions=motions,
         inlets=_inlet_sources(case, mats, kernels.support_radius(kind, h)),
         outlets=_outlet_sinks(case, mats),

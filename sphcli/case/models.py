@@ -1048,6 +1048,16 @@ class Numerics(CaseModel):
         default=0.1,
         description="delta-SPH density diffusion coefficient delta (Molteni & Colagrossi 2009) [-]",
     )
+    density_diffusion_correction: Literal["hydrostatic", "renormalised"] = Field(
+        default="hydrostatic",
+        description="the linear part of the pressure field that delta-SPH leaves alone"
+        " (sphcli/physics/fluid.py): hydrostatic, rho g (Fourtakas et al. 2019, as"
+        " DualSPHysics), which diffuses the curvature of pressures that gravity does not"
+        " make, such as a rotating liquid's; or renormalised, the renormalised pressure"
+        " gradient (Antuono et al. 2010), so that no linear pressure field is diffused,"
+        " at the cost of one more pass over the fluid pairs (a step 1.3-1.5 times as"
+        " long)",
+    )
     integrator: Literal["predictor_corrector", "symplectic"] = Field(
         default="predictor_corrector",
         description="time integrator, one rate evaluation per step (sphcli/solver/integrator.py)",

@@ -57,14 +57,38 @@ velocity (physics/boundary.py).
 
 Pi_ab is Monaghan's artificial viscosity, -alpha c_ab mu_ab / rho_ab with
 mu_ab = h v_ab . r_ab / (r_ab^2 + eta^2) for approaching pairs (Monaghan 1992).
-psi_ab is the delta-SPH density diffusion of Molteni & Colagrossi (2009) with the
-hydrostatic part removed, in the spirit of Fourtakas et al. (2019) but written in
-pressure so that it vanishes for any equation of state:
-psi_ab = [2 (P_a - P_b) - (rho_a + rho_b) g . r_ab] / c_s^2. For small density
-differences 2 (P_a - P_b) / c_s^2 ~ 2 (rho_a - rho_b) (the Molteni-Colagrossi term),
-and in hydrostatic equilibrium, P_a - P_b = rho_ab g . r_ab, psi vanishes to third order
-in r_ab; the density form with rho0 g . r_ab would diffuse the curvature of the Tait
-profile and drift the pressure of a resting column by a few per cent per second.
+psi_ab is the delta-SPH density diffusion of Molteni & Colagrossi (2009) written in
+pressure, with the linear part of the pressure field removed, so that it diffuses only
+the field's curvature and noise:
+
+    psi_ab = [2 (P_a - P_b) - (G_a + G_b) . r_ab] / c_s^2.
+
+For small density differences 2 (P_a - P_b) / c_s^2 ~ 2 (rho_a - rho_b), the
+Molteni-Colagrossi term. G is, by ``numerics.density_diffusion_correction``:
+- ``hydrostatic`` (the default; in the spirit of Fourtakas et al., Comput. Fluids 190
+  (2019) 346, DualSPHysics' density diffusion): G = rho g. In hydrostatic equilibrium,
+  P_a - P_b = rho_ab g . r_ab, psi vanishes to third order in r_ab (the density form
+  with rho0 g . r_ab would diffuse the curvature of the Tait profile and drift the
+  pressure of a resting column by a few per cent per second). It diffuses the
+  curvature of any pressure that gravity does not make: in the rotating drum of
+  tests/validation/rotating_drum (no gravity, P = rho omega^2 r^2 / 2) it moves mass
+  inwards, the mean density falls 0.08 % in 1 s, and on mDBC walls, which the fluid
+  touches, the outer ring creeps 0.11 dx behind the drum's surface;
+- ``renormalised`` (Antuono et al., Comput. Phys. Commun. 181 (2010) 532, in
+  pressure): the renormalised pressure gradient of a pass of its own before the fluid
+  pass, G_a = -M_a^-1 sum_b V_b (P_b - P_a) grad_a W_ab, M_a = sum_b V_b grad_a W_ab
+  r_ab^T (``renormalised_pressure_gradient``), exact for a linear field on any
+  arrangement and at free surfaces; where M_a is small or singular (a splash particle)
+  G_a = rho_a g. In the drum on mDBC walls the ring stays 0.035 dx inside the surface
+  and the mean density rises 0.13 % (the lattice fill holds 0.6 % more particles than
+  the drum's area). Its pass costs a step 1.50 times as long as without it on
+  benchmark case n at one thread, 1.27 at two (interleaved). Gathering G in the fluid
+  pass for the next step instead (+12 %, +7 %) is unstable: a heated pour onto a floor
+  (tests/data/heated_pour_2d.yaml) blew up within 30 steps, as the anti-diffusive part
+  of psi, a step late, pumps the acoustic modes; with the particle's own G current
+  and only its neighbours' a step late, it still did. A standing gravity wave
+  (tests/validation/waves/standing_tank.yaml) decays no slower with it (0.038 1/s
+  against 0.034).
 """
 
 import math
@@ -108,9 +132,142 @@ def tait_pressure(rho, material, rho0, b_coef, gamma, p_background, p, p_over_rh
         p_over_rho2[i] = pi / (rho[i] * rho[i])
 
 
+#: -M_a is the identity for a full support; its mean eigenvalue tr(-M_a) / d is about
+#: 1/2 at a flat free surface and 1/8 at a box's corner in 3D. Below this mean the
+#: particle is nearly alone and G_a falls back to rho_a g ...
+MIN_RENORMALISATION_MEAN = 0.05
+#: ... and so it does where det(-M_a) / (tr(-M_a) / d)^d, 1 for an isotropic support
+#: and above 0.6 at the corners of a disordered block (tests/unit/
+#: test_density_diffusion.py), falls below this: the neighbours nearly in a line
+MIN_RENORMALISATION_ISOTROPY = 0.1
+
+
+@njit(cache=True, inline="always")
+def renormalised_solve(three, m00, m01, m02, m11, m12, m22, b0, b1, b2, rho_a, gravity):
+    """G_a = (-M_a)^-1 b_a from the sums of ``renormalised_pressure_gradient``
+    (-M_a's upper triangle m and b_a = sum_b V_b (P_b - P_a) grad_a W_ab), or rho_a g
+    where -M_a is small or nearly singular."""
+    if three:
+        c00 = m11 * m22 - m12 * m12
+        c01 = m02 * m12 - m01 * m22
+        c02 = m01 * m12 - m02 * m11
+        c11 = m00 * m22 - m02 * m02
+        c12 = m01 * m02 - m00 * m12
+        c22 = m00 * m11 - m01 * m01
+        det = m00 * c00 + m01 * c01 + m02 * c02
+        mean = (m00 + m11 + m22) / 3.0
+        posed = mean > MIN_RENORMALISATION_MEAN and det > (
+            MIN_RENORMALISATION_ISOTROPY * mean * mean * mean
+        )
+    else:
+        c00 = m11
+        c01 = -m01
+        c02 = 0.0
+        c11 = m00
+        c12 = 0.0
+        c22 = 0.0
+        det = m00 * m11 - m01 * m01
+        mean = 0.5 * (m00 + m11)
+        posed = mean > MIN_RENORMALISATION_MEAN and det > (
+            MIN_RENORMALISATION_ISOTROPY * mean * mean
+        )
+    if not posed:
+        return rho_a * gravity[0], rho_a * gravity[1], rho_a * gravity[2]
+    inv = 1.0 / det
+    return (
+        (c00 * b0 + c01 * b1 + c02 * b2) * inv,
+        (c01 * b0 + c11 * b1 + c12 * b2) * inv,
+        (c02 * b0 + c12 * b1 + c22 * b2) * inv,
+    )
+
+
+@njit(parallel=True, fastmath=True, cache=True)
+def renormalised_pressure_gradient(axes, fluid, cells, grid, kern, gravity, grad_p):
+    """G_a = -M_a^-1 sum_b V_b (P_b - P_a) grad_a W_ab with
+    M_a = sum_b V_b grad_a W_ab r_ab^T over the fluid neighbours: the pressure gradient
+    of delta-SPH's psi (module docstring; Antuono et al. 2010), exact for a linear
+    pressure field on any particle arrangement. Where -M_a is small or nearly singular
+    (MIN_RENORMALISATION_MEAN, MIN_RENORMALISATION_ISOTROPY), G_a = rho_a g. Overwrites
+    ``grad_p``.
+
+    ``fluid`` = (x, p, rho, mass); the rest as for ``fluid_fluid_rates``."""
+    x, p, rho, mass = fluid
+    cell_of, cell_start, cell_order = cells
+    ncell, period, offsets = grid
+    kernel, h, norm, support = kern
+    three = len(axes) == 3
+    support2 = support * support
+    inv_h = 1.0 / h
+    for i in prange(x.shape[0]):
+        cx, cy, cz = cell_coords(cell_of[i], ncell)
+        pi_ = p[i]
+        # -M (symmetric) and b = sum_b V_b (P_b - P_a) F r_ab, so G = -M^-1 b = (-M)^-1 b
+        m00 = 0.0
+        m01 = 0.0
+        m02 = 0.0
+        m11 = 0.0
+        m12 = 0.0
+        m22 = 0.0
+        b0 = 0.0
+        b1 = 0.0
+        b2 = 0.0
+        for row in range(offsets.shape[0]):
+            ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(
+                row, cx, cy, cz, grid, cell_start
+            )
+            if not ok:
+                continue
+            for part in range(2):
+                lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
+                for s in range(lo, hi):
+                    j = cell_order[s]
+                    if j == i:
+                        continue
+                    rx = x[i, 0] - x[j, 0] + sx
+                    ry = x[i, 1] - x[j, 1] + sy
+                    rz = (x[i, 2] - x[j, 2] + sz) if three else 0.0
+                    r2 = rx * rx + ry * ry + rz * rz
+                    if r2 >= support2:
+                        continue
+                    _, f = kernel_wf(kernel, np.sqrt(r2) * inv_h, norm, h)
+                    vf = mass[j] / rho[j] * f
+                    dp = vf * (p[j] - pi_)
+                    b0 += dp * rx
+                    b1 += dp * ry
+                    m00 -= vf * rx * rx
+                    m01 -= vf * rx * ry
+                    m11 -= vf * ry * ry
+                    if three:
+                        b2 += dp * rz
+                        m02 -= vf * rx * rz
+                        m12 -= vf * ry * rz
+                        m22 -= vf * rz * rz
+        g0, g1, g2 = renormalised_solve(
+            three, m00, m01, m02, m11, m12, m22, b0, b1, b2, rho[i], gravity
+        )
+        grad_p[i, 0] = g0
+        grad_p[i, 1] = g1
+        if three:
+            grad_p[i, 2] = g2
+
+
 @njit(parallel=True, fastmath=True, cache=True)
 def fluid_fluid_rates(
-    axes, fluid, cells, grid, kern, mats, scheme, gravity, out, grad_v, shift_out, mu, heat, dH
+    axes,
+    fluid,
+    cells,
+    grid,
+    kern,
+    mats,
+    scheme,
+    gravity,
+    out,
+    grad_v,
+    shift_out,
+    mu,
+    heat,
+    dH,
+    grad_p,
 ):
     """Fused fluid-fluid pass: continuity, delta-SPH, pressure, Cleary and artificial
     viscosity; overwrites ``drho`` and ``acc`` (gravity included).
@@ -139,6 +296,9 @@ def fluid_fluid_rates(
       the Kirchhoff potential int k dT, or empty when no k varies with T: where given,
       pairs of one material exchange 2 (phi_a - phi_b) in place of
       4 k_a k_b / (k_a + k_b) (T_a - T_b) (thermal.py, "Kirchhoff pairs").
+    - ``grad_p``: delta-SPH's renormalised pressure gradient G
+      (``renormalised_pressure_gradient``, at the same positions and pressures); None:
+      G = rho g (module docstring).
     Terms whose coefficient is zero (delta, every viscosity) are skipped."""
     x, v, rho, p, p_over_rho2, mass, material = fluid
     cell_of, cell_start, cell_order = cells
@@ -241,9 +401,18 @@ def fluid_fluid_rates(
                     inv = 1.0 / (r2 + eta2)
                     dr += mj * ur * f
                     if diffusive:
-                        # delta-SPH with the hydrostatic part removed
-                        grh = gravity[0] * rx + gravity[1] * ry + gravity[2] * rz
-                        psi = (2.0 * (pi_ - p[j]) - (rhoi + rhoj) * grh) * inv_c2
+                        # delta-SPH with the linear part of P removed: (G_a + G_b) . r_ab
+                        if grad_p is None:
+                            lin = (rhoi + rhoj) * (
+                                gravity[0] * rx + gravity[1] * ry + gravity[2] * rz
+                            )
+                        else:
+                            lin = (grad_p[i, 0] + grad_p[j, 0]) * rx + (
+                                grad_p[i, 1] + grad_p[j, 1]
+                            ) * ry
+                            if three:
+                                lin += (grad_p[i, 2] + grad_p[j, 2]) * rz
+                        psi = (2.0 * (pi_ - p[j]) - lin) * inv_c2
                         dr += diff * (mj / rhoj) * psi * r2 * f * inv
                     if grad_v is not None or shift_out is not None:
                         vj = mj / rhoj
@@ -355,6 +524,8 @@ class FluidModule(PhysicsModule):
         self.kirchhoff = self.heat and config.heat.conductivity.varies
         #: some material freezes: its frozen particles are not shifted (``held``)
         self.freezing = self.heat and config.heat.freezing
+        #: delta-SPH takes G from ``renormalised_pressure_gradient`` (module docstring)
+        self.renormalised = config.delta > 0.0 and config.renormalised_diffusion
         self._empty = np.zeros(0)
         self._empty_mask = np.zeros(0, dtype=bool)
 
@@ -366,6 +537,8 @@ class FluidModule(PhysicsModule):
         )
         if self.rheology:
             specs += (FieldSpec("grad_v", tensor=True, unit="1/s"),)
+        if self.renormalised:
+            specs += (FieldSpec("grad_p", vector=True, unit="Pa/m"),)
         if self.shifting:
             specs += (
                 FieldSpec("grad_c", vector=True, unit="1/m"),
@@ -424,6 +597,18 @@ class FluidModule(PhysicsModule):
         fluid = sim.state.fluid
         mats = cfg.materials
         cells = sim.fluid_cells
+        grad_p = None
+        if self.renormalised:
+            grad_p = fluid["grad_p"]
+            renormalised_pressure_gradient(
+                sim.axes,
+                (fluid["x"], fluid["p"], fluid["rho"], fluid["mass"]),
+                (cells.cell_of, cells.cell_start, cells.cell_order),
+                sim.grid_tuple,
+                cfg.kern,
+                cfg.gravity_at(time),
+                grad_p,
+            )
         fluid_fluid_rates(
             sim.axes,
             (
@@ -447,6 +632,7 @@ class FluidModule(PhysicsModule):
             self.particle_viscosity(fluid),
             self.heat_arrays(fluid),
             fluid["denthalpy"] if self.heat else None,
+            grad_p,
         )
 
     def finish(self, sim):

@@ -101,6 +101,9 @@ class SolverConfig:
     shifting: float = 0.0
     #: Morris' viscous term in place of Cleary's (``numerics.viscous_term``, physics/fluid.py)
     morris_viscosity: bool = True
+    #: delta-SPH's linear part from the renormalised pressure gradient, not rho g
+    #: (``numerics.density_diffusion_correction``, physics/fluid.py)
+    renormalised_diffusion: bool = False
     motions: list[WallMotion] = field(default_factory=list)
     inlets: list = field(default_factory=list)  # solver.inlets.InletSource
     outlets: list = field(default_factory=list)  # solver.outlets.OutletSink

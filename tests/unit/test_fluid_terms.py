@@ -58,6 +58,7 @@ def _rates(
         None,
         None,
         None,
+        None,
     )
     return drho, acc, p
 

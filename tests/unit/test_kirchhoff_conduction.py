@@ -80,6 +80,7 @@ def _heat_rates(x, temperature, table, kirchhoff, kind=K.QUINTIC_SPLINE, h=2.0, 
         None,
         (temperature, k_out, phi if kirchhoff else np.zeros(0)),
         dH,
+        None,
     )
     return dH
 

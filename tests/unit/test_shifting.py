@@ -78,6 +78,7 @@ class _Slab:
             None,
             None,
             None,
+            None,
         )
         before = x.copy()
         apply_shifting(x, self.shift, coefficient, self.h, np.zeros(0, dtype=bool))

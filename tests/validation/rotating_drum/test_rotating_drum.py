@@ -2,9 +2,15 @@
 spun at omega from rest turns as a solid body after spin-up; the fluid's angular
 velocity L / I within 3 % of omega. Also: no fluid particle leaves the drum.
 
-Both viscous terms: Morris' (the default) +0.32 %, Cleary's +0.19 % (h = 1.5 dx). With
-Morris' term against the wall particle's own velocity, a point behind the surface of the
-turning wall, the fluid turned 3.54 % faster than the drum (physics/boundary.py)."""
+Both viscous terms: Morris' (the default) +0.14 %, Cleary's +0.07 % (h = 1.5 dx, shifting
+on; +0.32 % and +0.19 % before shifting was the default). With Morris' term against the
+wall particle's own velocity, a point behind the surface of the turning wall, the fluid
+turned 3.54 % faster than the drum (physics/boundary.py).
+
+On mDBC walls, which the fluid touches, delta-SPH's hydrostatic correction diffuses the
+curvature of the liquid's pressure rho omega^2 r^2 / 2 and the outer ring creeps behind
+the drum's surface (0.11 dx in 1 s with Morris' term); with the renormalised correction
+it stays 0.035 dx inside, and the liquid turns 0.07 % slow (physics/fluid.py)."""
 
 import math
 from pathlib import Path
@@ -28,9 +34,17 @@ def fluid_angular_velocity(fluid) -> float:
     return float(moment / inertia)
 
 
-@pytest.mark.parametrize("viscous_term", ["morris", "cleary"])
-def test_drum_spins_the_fluid_up_to_solid_body_rotation(viscous_term):
-    case = load_case(CASE, overrides=[f"numerics.viscous_term={viscous_term}"])
+@pytest.mark.parametrize(
+    "overrides",
+    [
+        ["numerics.viscous_term=morris"],
+        ["numerics.viscous_term=cleary"],
+        ["numerics.boundary=mdbc", "numerics.density_diffusion_correction=renormalised"],
+    ],
+    ids=["morris", "cleary", "mdbc-renormalised"],
+)
+def test_drum_spins_the_fluid_up_to_solid_body_rotation(overrides):
+    case = load_case(CASE, overrides=overrides)
     omega = case.bodies[1].motion.angular_velocity
     radius = case.bodies[0].shape.radius
     sim = build_simulation(case)
