@@ -10,7 +10,9 @@ turned 3.54 % faster than the drum (physics/boundary.py).
 On mDBC walls, which the fluid touches, delta-SPH's hydrostatic correction diffuses the
 curvature of the liquid's pressure rho omega^2 r^2 / 2 and the outer ring creeps behind
 the drum's surface (0.11 dx in 1 s with Morris' term); with the renormalised correction
-it stays 0.035 dx inside, and the liquid turns 0.07 % slow (physics/fluid.py)."""
+it stays 0.035 dx inside, and the liquid turns 0.07 % slow (physics/fluid.py). At
+R / dx = 40 (measured, not tested) a particle gets 0.03 dx behind the surface with the
+renormalised correction, 0.12 dx with the hydrostatic one."""
 
 import math
 from pathlib import Path
