@@ -6,7 +6,7 @@
 Benchmarks (tests/validation/<folder>, runners in tests/validation/validation_bench.py):
 hydrostatic_2d, hydrostatic_3d (dynamic-particle walls), hydrostatic_2d_mdbc,
 hydrostatic_3d_mdbc, inlet_channel (mDBC walls), poiseuille, couette, taylor_green, dam_break,
-dam_break_fine, spheric2, conservation; heat and rheology (heat_bench.py,
+dam_break_fine, spheric2, conservation, rotating_drum; heat and rheology (heat_bench.py,
 rheology_bench.py); solids (solid_bench.py): cantilever, cantilever_operator, rings,
 taylor_bar, elastic_gate; brittle damage (damage_bench.py): rod_fragments, compression;
 floating bodies and moorings (floating_bench.py): floating_draft, floating_heave,
@@ -50,6 +50,9 @@ import validation_bench as bench  # noqa: E402
 import wave_bench as waves  # noqa: E402
 
 # name: (full-resolution call, quick call)
+#: the override of the drum's second series (physics/fluid.py)
+RENORMALISED = "numerics.density_diffusion_correction=renormalised"
+
 BENCHMARKS = {
     "hydrostatic_2d": (
         lambda: bench.run_hydrostatic(2, spacing=0.02),
@@ -128,6 +131,15 @@ BENCHMARKS = {
     "arrhenius_couette": (
         lambda: [rheo.run_arrhenius_couette(20), rheo.run_arrhenius_couette(40)],
         lambda: rheo.run_arrhenius_couette(20),
+    ),
+    # R / dx = 20 and 40: the defaults, and mDBC walls with the renormalised delta-SPH
+    "rotating_drum": (
+        lambda: [
+            bench.run_drum(dx, over)
+            for over in ([], ["numerics.boundary=mdbc", RENORMALISED])
+            for dx in (0.005, 0.0025)
+        ],
+        lambda: bench.run_drum(0.005),
     ),
     # elastoplastic solids (issue 13): 10 and 20 particles across the plate
     "cantilever": (
@@ -506,7 +518,15 @@ def _plot_floating(res, ax):
 
 def plot(res, path: Path) -> bool:
     b = res.benchmark
-    if b.startswith("hydrostatic"):
+    if b == "rotating_drum":
+        fig, ax = plt.subplots(figsize=(6, 4))
+        s = res.series
+        ax.plot(s["t"], s["omega"], "o-", ms=3, label="fluid L / I (SPH)")
+        ax.axhline(s["drum"], color="k", ls="--", lw=0.8, label="drum")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("angular velocity [rad/s]")
+        ax.legend(fontsize=7)
+    elif b.startswith("hydrostatic"):
         fig, ax = plt.subplots(figsize=(6, 4))
         _plot_hydrostatic(res, ax)
         ax.legend(fontsize=7)

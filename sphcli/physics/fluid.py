@@ -79,13 +79,13 @@ Molteni-Colagrossi term. G is, by ``numerics.density_diffusion_correction``:
   pass, G_a = -M_a^-1 sum_b V_b (P_b - P_a) grad_a W_ab, M_a = sum_b V_b grad_a W_ab
   r_ab^T (``renormalised_pressure_gradient``), exact for a linear field on any
   arrangement and at free surfaces; where M_a is small or singular (a splash particle)
-  G_a = rho_a g. In the drum on mDBC walls the ring stays 0.035 dx inside the surface
-  and the mean density rises 0.13 % (the lattice fill holds 0.6 % more particles than
-  the drum's area); at R / dx = 40 a particle still gets 0.03 dx behind it in 1 s
-  (0.12 dx with G = rho g), so the curved mDBC wall lets the fluid closer than a flat
-  one does. Its pass costs a step 1.50 times as long as without it on
-  benchmark case n at one thread, 1.27 at two (interleaved blocks, dx 0.01), and 1.58
-  and 1.55 at the quick size (bench.py case j against n). Gathering G in the fluid
+  G_a = rho_a g. In the drum on mDBC walls the ring stays at least 0.012 dx inside
+  the surface and the mean density rises 0.13 % (the lattice fill holds 0.6 % more
+  particles than the drum's area); at R / dx = 40 a particle still gets 0.03 dx
+  behind it in 1 s (0.12 dx with G = rho g), so the curved mDBC wall lets the fluid
+  closer than a flat one does. Its pass costs a step 1.50 times as long as without it
+  on benchmark case n at one thread, 1.27 at two (interleaved blocks, dx 0.01), and
+  1.58 and 1.55 at the quick size (bench.py case j against n). Gathering G in the fluid
   pass for the next step instead (+12 %, +7 %) is unstable: a heated pour onto a floor
   (tests/data/heated_pour_2d.yaml) blew up within 30 steps, as the anti-diffusive part
   of psi, a step late, pumps the acoustic modes; with the particle's own G current

@@ -235,6 +235,60 @@ def run_inlet_channel(spacing: float = 0.01, boundary: str = "mdbc") -> Result:
     return res
 
 
+# ---------------------------------------------------------------------------- rotating drum
+DRUM_OMEGA_TOL = 0.03  # the fluid's L / I against omega (issue 4, validation 4)
+
+
+def run_drum(spacing: float = 0.005, overrides=()) -> Result:
+    """The rotating drum (rotating_drum/rotating_drum.yaml) spun up from rest: the
+    fluid's angular velocity L / I = sum m (r x v) / sum m r^2 at the end within 3 % of
+    the drum's, and no fluid particle's centre behind the drum's wall surface (r < R)
+    at any 0.1 s sample; ``overrides`` as in ``load``."""
+    case = load("rotating_drum", "rotating_drum", [f"particles.spacing={spacing}", *overrides])
+    omega = case.bodies[1].motion.angular_velocity
+    radius = case.bodies[0].shape.radius
+    start = time.perf_counter()
+    run = Runner(case)
+    times = np.arange(0.1, case.time.end + 1e-9, 0.1)
+    spin, reach = [], []
+    for t in times:
+        run.run_to(float(t))
+        fluid = run.state.fluid
+        x, v, m = fluid["x"], fluid["v"], fluid["mass"]
+        moment = np.sum(m * (x[:, 0] * v[:, 1] - x[:, 1] * v[:, 0]))
+        spin.append(float(moment / np.sum(m * (x[:, 0] ** 2 + x[:, 1] ** 2))))
+        reach.append(float(np.linalg.norm(x, axis=1).max()))
+    label = ", ".join(overrides) or "the defaults"
+    res = Result(
+        "rotating_drum",
+        f"R/dx={radius / spacing:g}, {label}",
+        runtime=time.perf_counter() - start,
+    )
+    res.checks.append(
+        Check(
+            "angular velocity L / I at the end",
+            abs(spin[-1] - omega) / omega,
+            DRUM_OMEGA_TOL,
+            detail=f"{spin[-1]:.4f} rad/s against {omega:.4f}",
+        )
+    )
+    worst = max(reach)
+    res.checks.append(
+        Check(
+            "fluid behind the wall surface (max r - R)",
+            max(worst - radius, 0.0) / spacing,
+            0.0,
+            unit=" dx",
+            detail=f"the outermost centre {(radius - worst) / spacing:+.3f} dx inside the"
+            f" surface (- behind it), at t = {times[int(np.argmax(reach))]:.1f} s; left the"
+            f" domain: {run.state.counters['left_domain']}",
+        )
+    )
+    res.series = {"t": times, "omega": np.array(spin), "drum": omega}
+    res.info = {"particles that left the domain": run.state.counters["left_domain"]}
+    return res
+
+
 # ---------------------------------------------------------------------------- hydrostatic
 
 HYDRO_TOL = 0.02  # |p - rho g d| / (rho g d) at each depth
