@@ -49,10 +49,10 @@ import solid_bench as solid  # noqa: E402
 import validation_bench as bench  # noqa: E402
 import wave_bench as waves  # noqa: E402
 
-# name: (full-resolution call, quick call)
 #: the override of the drum's second series (physics/fluid.py)
 RENORMALISED = "numerics.density_diffusion_correction=renormalised"
 
+# name: (full-resolution call, quick call)
 BENCHMARKS = {
     "hydrostatic_2d": (
         lambda: bench.run_hydrostatic(2, spacing=0.02),

@@ -1055,7 +1055,7 @@ class Numerics(CaseModel):
         " DualSPHysics), which diffuses the curvature of pressures that gravity does not"
         " make, such as a rotating liquid's; or renormalised, the renormalised pressure"
         " gradient (Antuono et al. 2010), so that no linear pressure field is diffused,"
-        " at the cost of one more pass over the fluid pairs (a step 1.3-1.5 times as"
+        " at the cost of one more pass over the fluid pairs (a step 1.3-1.6 times as"
         " long)",
     )
     integrator: Literal["predictor_corrector", "symplectic"] = Field(

@@ -136,12 +136,12 @@ def tait_pressure(rho, material, rho0, b_coef, gamma, p_background, p, p_over_rh
 
 
 #: -M_a is the identity for a full support; its mean eigenvalue tr(-M_a) / d is about
-#: 1/2 at a flat free surface and 1/8 at a box's corner in 3D. Below this mean the
-#: particle is nearly alone and G_a falls back to rho_a g ...
+#: 1/2 at a flat free surface and above 0.24 at the corners of a disordered block in
+#: 2D and 3D (tests/unit/test_density_diffusion.py). Below this mean the particle is
+#: nearly alone and G_a falls back to rho_a g ...
 MIN_RENORMALISATION_MEAN = 0.05
 #: ... and so it does where det(-M_a) / (tr(-M_a) / d)^d, 1 for an isotropic support
-#: and above 0.6 at the corners of a disordered block (tests/unit/
-#: test_density_diffusion.py), falls below this: the neighbours nearly in a line
+#: and above 0.6 at those corners, falls below this: the neighbours nearly in a line
 MIN_RENORMALISATION_ISOTROPY = 0.1
 
 
