@@ -60,7 +60,7 @@ bodies:
     motion: {type: wave_paddle, kind: piston, height: 0.05, period: 1.2, depth: 0.5, ramp: 2.0, start: 2.0}
   - name: box
     role: rigid                           # moves as one body under the fluid's forces
-    shape: {type: box, min: [2.35, 0.4], max: [2.65, 0.6]}
+    shape: {type: box, min: [2.3, 0.4], max: [2.7, 0.6]}
     density: 500.0                        # mass, centre and inertia from the shape
 
 damping_zones:

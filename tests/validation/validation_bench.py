@@ -27,6 +27,7 @@ from analytic import (
     taylor_green_rate,
     taylor_green_umax,
 )
+from scipy.spatial import cKDTree
 
 from sphcli.case import case_from_dict, load_case
 from sphcli.io.probes import evaluate_probe, snapshot_from_state
@@ -250,7 +251,7 @@ def run_drum(spacing: float = 0.005, overrides=()) -> Result:
     start = time.perf_counter()
     run = Runner(case)
     times = np.arange(0.1, case.time.end + 1e-9, 0.1)
-    spin, reach = [], []
+    spin, reach, approach = [], [], []
     for t in times:
         run.run_to(float(t))
         fluid = run.state.fluid
@@ -258,6 +259,7 @@ def run_drum(spacing: float = 0.005, overrides=()) -> Result:
         moment = np.sum(m * (x[:, 0] * v[:, 1] - x[:, 1] * v[:, 0]))
         spin.append(float(moment / np.sum(m * (x[:, 0] ** 2 + x[:, 1] ** 2))))
         reach.append(float(np.linalg.norm(x, axis=1).max()))
+        approach.append(float(cKDTree(run.state.wall["x"]).query(x)[0].min()))
     label = ", ".join(overrides) or "the defaults"
     res = Result(
         "rotating_drum",
@@ -285,7 +287,12 @@ def run_drum(spacing: float = 0.005, overrides=()) -> Result:
         )
     )
     res.series = {"t": times, "omega": np.array(spin), "drum": omega}
-    res.info = {"particles that left the domain": run.state.counters["left_domain"]}
+    res.info = {
+        "particles that left the domain": run.state.counters["left_domain"],
+        "closest approach of a fluid centre to a wall particle's [dx]": (
+            f"{min(approach) / spacing:.3f}"
+        ),
+    }
     return res
 
 
