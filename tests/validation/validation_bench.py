@@ -289,7 +289,7 @@ def run_drum(spacing: float = 0.005, overrides=()) -> Result:
     res.series = {"t": times, "omega": np.array(spin), "drum": omega}
     res.info = {
         "particles that left the domain": run.state.counters["left_domain"],
-        "closest approach of a fluid centre to a wall particle's [dx]": (
+        "closest approach of a fluid centre to a wall particle [dx]": (
             f"{min(approach) / spacing:.3f}"
         ),
     }

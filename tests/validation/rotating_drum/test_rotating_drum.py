@@ -16,7 +16,10 @@ the drum's surface (0.11 dx in 1 s with Morris' term); with the renormalised cor
 it stays at least 0.012 dx inside, and the liquid turns 0.07 % slow (physics/fluid.py). At
 R / dx = 40 (scripts/validate.py rotating_drum) a particle gets 0.03 dx behind the
 surface with the renormalised correction, 0.12 dx with the hydrostatic one (the runner:
-validation_bench.run_drum)."""
+validation_bench.run_drum). No fluid centre comes nearer than 0.52 dx to a wall
+particle in any of these runs: the drum's wall band is a staircase of lattice points,
+some only 0.02 dx behind the surface, so a centre behind the surface is not a leak
+through the wall particles."""
 
 import pytest
 from validation_bench import run_drum
