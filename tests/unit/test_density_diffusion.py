@@ -1,5 +1,5 @@
 """delta-SPH's linear part (physics/fluid.py): the renormalised pressure gradient is
-exact for a linear pressure field on a disordered arrangement, at its free edges
+exact for a linear pressure field on a disordered arrangement, its free edges
 included, and with it psi diffuses no linear field, while the hydrostatic form rho g
 diffuses any other."""
 
