@@ -145,45 +145,6 @@ MIN_RENORMALISATION_MEAN = 0.05
 MIN_RENORMALISATION_ISOTROPY = 0.1
 
 
-@njit(cache=True, inline="always")
-def renormalised_solve(three, m00, m01, m02, m11, m12, m22, b0, b1, b2, rho_a, gravity):
-    """G_a = (-M_a)^-1 b_a from the sums of ``renormalised_pressure_gradient``
-    (-M_a's upper triangle m and b_a = sum_b V_b (P_b - P_a) grad_a W_ab), or rho_a g
-    where -M_a is small or nearly singular."""
-    if three:
-        c00 = m11 * m22 - m12 * m12
-        c01 = m02 * m12 - m01 * m22
-        c02 = m01 * m12 - m02 * m11
-        c11 = m00 * m22 - m02 * m02
-        c12 = m01 * m02 - m00 * m12
-        c22 = m00 * m11 - m01 * m01
-        det = m00 * c00 + m01 * c01 + m02 * c02
-        mean = (m00 + m11 + m22) / 3.0
-        posed = mean > MIN_RENORMALISATION_MEAN and det > (
-            MIN_RENORMALISATION_ISOTROPY * mean * mean * mean
-        )
-    else:
-        c00 = m11
-        c01 = -m01
-        c02 = 0.0
-        c11 = m00
-        c12 = 0.0
-        c22 = 0.0
-        det = m00 * m11 - m01 * m01
-        mean = 0.5 * (m00 + m11)
-        posed = mean > MIN_RENORMALISATION_MEAN and det > (
-            MIN_RENORMALISATION_ISOTROPY * mean * mean
-        )
-    if not posed:
-        return rho_a * gravity[0], rho_a * gravity[1], rho_a * gravity[2]
-    inv = 1.0 / det
-    return (
-        (c00 * b0 + c01 * b1 + c02 * b2) * inv,
-        (c01 * b0 + c11 * b1 + c12 * b2) * inv,
-        (c02 * b0 + c12 * b1 + c22 * b2) * inv,
-    )
-
-
 @njit(parallel=True, fastmath=True, cache=True)
 def renormalised_pressure_gradient(axes, fluid, cells, grid, kern, gravity, grad_p):
     """G_a = -M_a^-1 sum_b V_b (P_b - P_a) grad_a W_ab with
@@ -245,13 +206,42 @@ def renormalised_pressure_gradient(axes, fluid, cells, grid, kern, gravity, grad
                         m02 -= vf * rx * rz
                         m12 -= vf * ry * rz
                         m22 -= vf * rz * rz
-        g0, g1, g2 = renormalised_solve(
-            three, m00, m01, m02, m11, m12, m22, b0, b1, b2, rho[i], gravity
-        )
-        grad_p[i, 0] = g0
-        grad_p[i, 1] = g1
+        # G = (-M)^-1 b by cofactors of the symmetric -M
         if three:
-            grad_p[i, 2] = g2
+            c00 = m11 * m22 - m12 * m12
+            c01 = m02 * m12 - m01 * m22
+            c02 = m01 * m12 - m02 * m11
+            c11 = m00 * m22 - m02 * m02
+            c12 = m01 * m02 - m00 * m12
+            c22 = m00 * m11 - m01 * m01
+            det = m00 * c00 + m01 * c01 + m02 * c02
+            mean = (m00 + m11 + m22) / 3.0
+            posed = mean > MIN_RENORMALISATION_MEAN and det > (
+                MIN_RENORMALISATION_ISOTROPY * mean * mean * mean
+            )
+        else:
+            c00 = m11
+            c01 = -m01
+            c02 = 0.0
+            c11 = m00
+            c12 = 0.0
+            c22 = 0.0
+            det = m00 * m11 - m01 * m01
+            mean = 0.5 * (m00 + m11)
+            posed = mean > MIN_RENORMALISATION_MEAN and det > (
+                MIN_RENORMALISATION_ISOTROPY * mean * mean
+            )
+        if posed:
+            inv = 1.0 / det
+            grad_p[i, 0] = (c00 * b0 + c01 * b1 + c02 * b2) * inv
+            grad_p[i, 1] = (c01 * b0 + c11 * b1 + c12 * b2) * inv
+            if three:
+                grad_p[i, 2] = (c02 * b0 + c12 * b1 + c22 * b2) * inv
+        else:
+            grad_p[i, 0] = rho[i] * gravity[0]
+            grad_p[i, 1] = rho[i] * gravity[1]
+            if three:
+                grad_p[i, 2] = rho[i] * gravity[2]
 
 
 @njit(parallel=True, fastmath=True, cache=True)

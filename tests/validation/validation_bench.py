@@ -282,8 +282,7 @@ def run_drum(spacing: float = 0.005, overrides=()) -> Result:
             0.0,
             unit=" dx",
             detail=f"the outermost centre {(radius - worst) / spacing:+.3f} dx inside the"
-            f" surface (- behind it), at t = {times[int(np.argmax(reach))]:.1f} s; left the"
-            f" domain: {run.state.counters['left_domain']}",
+            f" surface (- behind it), at t = {times[int(np.argmax(reach))]:.1f} s",
         )
     )
     res.series = {"t": times, "omega": np.array(spin), "drum": omega}
