@@ -427,7 +427,7 @@ def fluid_wall_rates(
     is 1 for free-slip wall particles, per wall particle so bodies may differ. No-slip
     walls are the viscous partner with Morris' extrapolated velocity and the viscosity
     of the fluid particle. Only the fluid particles ``near`` are visited: those in cells
-    with a wall particle within one cell (``CellList.neighbourhood_occupied``), which in
+    with a wall particle in their stencil (``CellList.neighbourhood_occupied``), which in
     a tank leaves most of the fluid out of this pass; the others get no wall terms. The
     parallel loop runs over that list, not over all fluid particles, so both threads
     get wall work (in cell order the particles near walls bunch in a few index ranges).

@@ -58,14 +58,14 @@ restitution e (masses proportional to V, so the gas momentum is conserved exactl
 Walls and grains (``bubble_walls``, ``bubble_grains``, last in the step, after the
 bubble-bubble collisions, whose merges and splits may reach into a wall): hard,
 frictionless contacts. A bubble of radius R sees the wall particles k within R + dx of
-its centre (at most a cell of the fluid's grid, 2 h: a bubble over 2 (2 h - dx) wide
-finds its walls late), each giving the distance of the centre from the surface in
-front of it, s_k (x - x_k) . n_k - d_k (side s_k and depth d_k of
-physics/boundary.wall_side), and
-groups them into planes as the grains do (physics/grains.py, "Walls": groups of
-normals within 10 degrees, weight (1 - r^2 / reach^2)^2, the heaviest groups more than
-45 degrees apart, up to three: a box's corner; a plane counts only where a particle of
-its first layer lies within sqrt((R + dx / 2)^2 + (dim - 1) (dx / 2)^2) of the centre).
+its centre (at most the fluid grid's stencil radius, the support 2 h: a bubble over
+2 (2 h - dx) wide finds its walls late), each giving the distance of the centre from
+the surface in front of it, s_k (x - x_k) . n_k - d_k (side s_k and depth d_k of
+physics/boundary.wall_side), and groups them into planes as the grains do
+(physics/grains.py, "Walls": groups of normals within 10 degrees, weight
+(1 - r^2 / reach^2)^2, the heaviest groups more than 45 degrees apart, up to three: a
+box's corner; a plane counts only where a particle of its first layer lies within
+sqrt((R + dx / 2)^2 + (dim - 1) (dx / 2)^2) of the centre).
 At a plane of normal n_w, distance h < R and velocity v_w (the weighted mean of its
 particles', for moving walls), the bubble is put back onto the surface,
 x <- x + (R - h) n_w, and its approach v_n = (v - v_w) . n_w < 0 turns into -e v_n
@@ -434,10 +434,10 @@ def bubble_walls(x, v, radius, which, walls, cells, grid, consts, hits):
     only, parallel over the bubbles.
 
     x, v (n, 3) [m, m/s] after the step's move; radius (n,) [m]; ``which`` the indices
-    of the bubbles to look at (those with a wall particle within a cell); ``walls`` = (x, v,
+    of the bubbles to look at (those with a wall particle in the stencil); ``walls`` = (x, v,
     normal, depth, back) of the wall particles (m, dim); ``cells`` = (each bubble's cell
     on the fluid ``grid``, cell_start, cell_order of the walls); ``consts`` = (the
-    wall particles' spacing dx [m], the largest reach (a cell of the grid) [m], the
+    wall particles' spacing dx [m], the largest reach (``CellGrid.radius``) [m], the
     planes kept per bubble, the cosines ``ALIGNED`` and ``SAME_PLANE``, restitution e
     [-], ``TOUCHING``, dt [s]); ``hits`` (n,) int64 gains each bubble's impacts (not
     the resting contacts)."""
@@ -1180,7 +1180,7 @@ class BubbleModule(PhysicsModule):
         if len(wall):
             dim = self.dim
             self._bins.update(np.ascontiguousarray(b.x[:, :dim]))
-            # only bubbles in a cell with a wall particle within one cell can touch one
+            # only bubbles with a wall particle in their cell's stencil can touch one
             near = np.flatnonzero(sim.wall_near[self._bins.cell_of])
             if len(near):
                 self.system.walls(
@@ -1189,7 +1189,7 @@ class BubbleModule(PhysicsModule):
                     (self._bins.cell_of, sim.wall_cells.cell_start, sim.wall_cells.cell_order),
                     sim.grid_tuple,
                     sim.config.spacing,
-                    float(sim.grid.cell_size[:dim].min()),
+                    sim.grid.radius,
                     dt,
                     near,
                 )

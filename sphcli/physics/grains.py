@@ -528,8 +528,8 @@ def contact_possible(axes, spheres, cells, walls, grid, consts):
     ``spheres`` = (x (ns, dim), radius, owner, bound (ns,) [m]); ``cells`` = (cell_of,
     cell_start, cell_order) of the spheres on the grain ``grid``; ``walls`` = (x,
     cell_start, cell_order) of the wall particles on it; ``consts`` = (the wall reach
-    beyond the radius [m], the narrowest cell [m]): a reach wider than a cell is beyond
-    the neighbour stencil, and counts as a possible contact."""
+    beyond the radius [m], the grid's stencil radius [m], ``CellGrid.radius``): a reach
+    wider than that is beyond the neighbour stencil, and counts as a possible contact."""
     x, radius, owner, bound = spheres
     cell_of, cell_start, cell_order = cells
     wall_x, wall_start, wall_order = walls
@@ -1479,7 +1479,7 @@ class GrainModule(PhysicsModule):
             (self.cells.cell_of, self.cells.cell_start, self.cells.cell_order),
             (wall["x"], self.wall_cells.cell_start, self.wall_cells.cell_order),
             self.grid.kernel_tuple,
-            (self.tables.wall_reach, float(self.grid.cell_size[: self.dim].min())),
+            (self.tables.wall_reach, self.grid.radius),
         )
         return full if possible else 1
 

@@ -1,7 +1,9 @@
 """Helpers shared by the pair loops of every physics module.
 
-The pair loops visit, for particle i in cell (cx, cy, cz), the 3^d cells around it.
-This is the one place that loop is written: every pair kernel runs
+The pair loops visit, for particle i in cell (cx, cy, cz), the (2 K + 1)^d cells
+around it, K the grid's reach in cells (a cell's edge is at least support / K,
+solver/neighbours.py). This is the one place that loop is written: every pair kernel
+runs
 
     for row in range(rows.shape[0]):
         ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(row, cx, cy, cz, grid, cell_start)
@@ -12,9 +14,9 @@ This is the one place that loop is written: every pair kernel runs
             for slot in range(lo, hi):
                 j = cell_order[slot]      # r_ij = x_i - x_j + (sx, sy, sz)
 
-``neighbour_row`` gives a row of 3 neighbour cells (3 rows in 2D, 9 in 3D) as slot
-ranges; on a periodic axis it returns the shift to add to the separation x_i - x_j
-so that the nearest image is used (``wrap_cell``, per axis).
+``neighbour_row`` gives a row of 2 K + 1 neighbour cells along x ((2 K + 1)^(d-1)
+rows) as slot ranges; on a periodic axis it returns the shift to add to the separation
+x_i - x_j so that the nearest image is used (``wrap_cell``, per axis).
 
 Arguments that travel together are tuples built once (``SolverConfig``): a kernel gets
 ``kern = (kernel id, h, sigma_d / h^d, support radius)`` and ``grid = (ncell, period,
@@ -47,22 +49,34 @@ def pair_axes(dim: int) -> tuple[int, ...]:
     return tuple(range(dim))
 
 
-def stencil_offsets(dim: int) -> np.ndarray:
-    """The (3^(d-1), 2) int64 (y, z) offsets of the rows of a neighbourhood (z = 0 in
-    2D): the third member of the ``grid`` tuple (``neighbour_row``)."""
-    zs = (-1, 0, 1) if dim == 3 else (0,)
-    return np.array([(oy, oz) for oz in zs for oy in (-1, 0, 1)], dtype=np.int64)
+def stencil_offsets(dim: int, reach: int = 1) -> np.ndarray:
+    """The ((2 reach + 1)^(d-1), 2) int64 (y, z) offsets, -reach .. reach, of the rows
+    of a neighbourhood (z = 0 in 2D): the third member of the ``grid`` tuple
+    (``neighbour_row``). Its last row is (reach, reach) in 3D and (reach, 0) in 2D, so
+    that ``stencil_reach`` reads the reach back from it."""
+    ys = tuple(range(-reach, reach + 1))
+    zs = ys if dim == 3 else (0,)
+    return np.array([(oy, oz) for oz in zs for oy in ys], dtype=np.int64)
+
+
+@njit(cache=True, inline="always")
+def stencil_reach(rows):
+    """The reach K in cells of the rows ``stencil_offsets`` made: the y offset of the
+    last."""
+    return rows[rows.shape[0] - 1, 0]
 
 
 @njit(cache=True, inline="always")
 def neighbour_row(r, cx, cy, cz, grid, cell_start):
-    """Row ``r`` of the neighbourhood of cell (cx, cy, cz): the cells x = cx - 1 ..
-    cx + 1 at the row's y and z offset, as slot ranges of ``cell_start``.
+    """Row ``r`` of the neighbourhood of cell (cx, cy, cz): the cells x = cx - K ..
+    cx + K at the row's y and z offset (K = ``stencil_reach``), as slot ranges of
+    ``cell_start``.
 
     Returns (inside, shift y, shift z, lo0, hi0, shift x0, lo1, hi1, shift x1): the
     row's cells are contiguous in the cell list, so one range covers them, except on
-    a periodic x axis at its ends, where the wrapped cell is a second range with its
-    own shift (lo1 = hi1 when there is none). Visiting a row as one or two ranges, not
+    a periodic x axis within K cells of its ends, where the wrapped cells are a second
+    range with their own shift (lo1 = hi1 when there is none; a periodic axis holds at
+    least 2 K + 1 cells, so that no cell is visited twice). Visiting a row as one or two ranges, not
     three cells, is what keeps the loop as fast as the three nested loops it replaced
     (one range per neighbour cell cost 10 % of the fluid pass of benchmark case a).
     """
@@ -70,22 +84,23 @@ def neighbour_row(r, cx, cy, cz, grid, cell_start):
     ky, sy, oky = wrap_cell(cy + rows[r, 0], ncell[1], period[1])
     kz, sz, okz = wrap_cell(cz + rows[r, 1], ncell[2], period[2])
     nx = ncell[0]
+    reach = stencil_reach(rows)
     base = nx * (ky + ncell[1] * kz)
-    first = max(cx - 1, 0)
-    last = min(cx + 1, nx - 1)
+    first = max(cx - reach, 0)
+    last = min(cx + reach, nx - 1)
     lo0 = cell_start[base + first]
     hi0 = cell_start[base + last + 1]
     lo1 = 0
     hi1 = 0
     sx1 = 0.0
     if period[0] > 0.0:
-        if cx == 0:
-            lo1 = cell_start[base + nx - 1]
+        if cx < reach:
+            lo1 = cell_start[base + nx + cx - reach]
             hi1 = cell_start[base + nx]
             sx1 = period[0]
-        elif cx == nx - 1:
+        elif cx + reach > nx - 1:
             lo1 = cell_start[base]
-            hi1 = cell_start[base + 1]
+            hi1 = cell_start[base + cx + reach - nx + 1]
             sx1 = -period[0]
     return oky and okz, sy, sz, lo0, hi0, 0.0, lo1, hi1, sx1
 

@@ -1146,8 +1146,8 @@ class SolidModule(PhysicsModule):
             hold_still(solid["held"], solid["acc"])
 
     def _fluid_solid(self, sim, time):
-        """The fluid-solid relation: both sides, for the particles within a cell of the
-        other set (module docstring)."""
+        """The fluid-solid relation: both sides, for the particles with one of the other
+        set in their stencil (module docstring)."""
         cfg = sim.config
         solid = sim.state.sets["solid"]
         fluid = sim.state.fluid

@@ -1,8 +1,9 @@
 """Cell lists for the neighbour search.
 
-The domain is covered by a grid of cubic cells whose edge is at least the kernel
-support radius, so every neighbour of a particle lies in its own cell or one of the
-3^d cells around it. The list is rebuilt every step by a counting sort (O(n)):
+The domain is covered by a grid of cells whose edge is at least the kernel support
+radius over the grid's reach K, so every neighbour of a particle lies in its own cell
+or one of the (2 K + 1)^d cells around it. The list is rebuilt every step by a
+counting sort (O(n)):
 
     cell_start[c] .. cell_start[c + 1]   slots of cell c in cell_order
     cell_order[slot]                     particle index
@@ -18,7 +19,15 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit, prange
 
-from sphcli.physics.pairs import cell_coords, stencil_offsets, wrap_cell
+from sphcli.physics.pairs import cell_coords, stencil_offsets, stencil_reach, wrap_cell
+
+#: the reach K of the solver's grid: cells of half the kernel support, searched 5^d
+#: around a particle. The cells tested cover 2.5^d supports^d instead of 3^d, 31 %
+#: fewer candidate pairs in 2D and 42 % in 3D (of which 28 % and 10 % lie within the
+#: support at K = 1, measured on benchmark cases n and c). Measured against K = 1 on
+#: one thread (scripts/bench.py --quick, one run each): the fluid pass of case a
+#: 14 % faster, of case c (3D) 14-18 %; the wall pass of case c 23-33 %.
+SOLVER_REACH = 2
 
 
 @dataclass
@@ -29,7 +38,8 @@ class CellGrid:
     cell_size: np.ndarray  # (3,) cell edge per axis [m]
     ncell: np.ndarray  # (3,) int64 cell counts
     period: np.ndarray  # (3,) period length per axis, 0 where not periodic [m]
-    offsets: np.ndarray  # (3^d, 3) int64 neighbour-cell offsets (physics/pairs.py)
+    offsets: np.ndarray  # ((2 K + 1)^(d-1), 2) int64 row offsets (physics/pairs.py)
+    radius: float  # every point within this distance of a particle is in its stencil [m]
 
     @property
     def kernel_tuple(self) -> tuple:
@@ -37,11 +47,12 @@ class CellGrid:
         return (self.ncell, self.period, self.offsets)
 
     @classmethod
-    def build(cls, lo, hi, support: float, periodic) -> "CellGrid":
-        """A grid over [lo, hi] with cells no smaller than ``support``.
+    def build(cls, lo, hi, support: float, periodic, reach: int = 1) -> "CellGrid":
+        """A grid over [lo, hi] with cells no smaller than ``support / reach``, searched
+        ``reach`` cells around a particle's (physics/pairs.py ``neighbour_row``).
 
         On a periodic axis [lo, hi] is one period; elsewhere the grid is padded by
-        one cell so particles just outside the bounds still bin correctly.
+        ``support`` so particles just outside the bounds still bin correctly.
         """
         dim = len(lo)
         lo3 = np.zeros(3)
@@ -51,17 +62,23 @@ class CellGrid:
         for d in range(dim):
             length = float(hi[d] - lo[d])
             if periodic[d]:
-                n = max(int(np.floor(length / support)), 1)
+                n = max(int(np.floor(length * reach / support)), 1)
                 lo3[d] = lo[d]
                 size3[d] = length / n
                 n3[d] = n
                 per3[d] = length
             else:
-                n = int(np.ceil(length / support)) + 2
+                n = int(np.ceil(length * reach / support)) + 2 * reach
                 lo3[d] = lo[d] - support
-                size3[d] = support
+                size3[d] = support / reach
                 n3[d] = n
-        return cls(lo3, size3, n3, per3, stencil_offsets(dim))
+        radius = reach * float(size3[:dim].min())
+        return cls(lo3, size3, n3, per3, stencil_offsets(dim, reach), radius)
+
+    @property
+    def reach(self) -> int:
+        """K: the cells searched on each side of a particle's."""
+        return int(self.offsets[-1, 0])
 
     @property
     def total(self) -> int:
@@ -138,8 +155,8 @@ class CellList:
         _counting_sort(self.cell_of, g.total, self.cell_start, self.cell_order)
 
     def neighbourhood_occupied(self) -> np.ndarray:
-        """Per cell, 1 where this list has a particle in the 3^d cells around it (or
-        in it): a pair loop of another set may skip particles in cells marked 0."""
+        """Per cell, 1 where this list has a particle in the stencil around it (or in
+        it): a pair loop of another set may skip particles in cells marked 0."""
         g = self.grid
         out = np.zeros(g.total, dtype=np.uint8)
         _mark_neighbourhoods(self.cell_start, g.kernel_tuple, out)
@@ -152,9 +169,10 @@ class CellList:
 
 @njit(cache=True)
 def _mark_neighbourhoods(cell_start, grid, out):
-    """out[c] = 1 for every cell c within one cell (wrapped on periodic axes) of a
-    cell that holds a particle; ``grid`` = (ncell, period, rows)."""
+    """out[c] = 1 for every cell c within the stencil's reach (wrapped on periodic axes)
+    of a cell that holds a particle; ``grid`` = (ncell, period, rows)."""
     ncell, period, rows = grid
+    reach = stencil_reach(rows)
     for c in range(cell_start.shape[0] - 1):
         if cell_start[c + 1] == cell_start[c]:
             continue
@@ -164,7 +182,7 @@ def _mark_neighbourhoods(cell_start, grid, out):
             kz, _, okz = wrap_cell(cz + rows[r, 1], ncell[2], period[2])
             if not (oky and okz):
                 continue
-            for ox in range(-1, 2):
+            for ox in range(-reach, reach + 1):
                 kx, _, okx = wrap_cell(cx + ox, ncell[0], period[0])
                 if okx:
                     out[kx + ncell[0] * (ky + ncell[1] * kz)] = 1

@@ -39,6 +39,7 @@ from sphcli.solver.config import SolverConfig
 from sphcli.solver.inlets import emit, impose_buffer_velocity
 from sphcli.solver.motion import apply_wall_motion
 from sphcli.solver.neighbours import (
+    SOLVER_REACH,
     CellGrid,
     CellList,
     count_outside_box,
@@ -132,11 +133,13 @@ class Simulation:
                 if not cfg.periodic[d]:
                     lo[d] = min(lo[d], wall_x[:, d].min())
                     hi[d] = max(hi[d], wall_x[:, d].max())
-        self.grid = CellGrid.build(lo, hi, cfg.support, cfg.periodic)
+        self.grid = CellGrid.build(lo, hi, cfg.support, cfg.periodic, SOLVER_REACH)
+        cells = 2 * SOLVER_REACH + 1  # a periodic row visits no cell twice
         for d in range(cfg.dim):
-            if cfg.periodic[d] and self.grid.ncell[d] < 3:
+            if cfg.periodic[d] and self.grid.ncell[d] < cells:
                 raise ValueError(
-                    f"periodic axis {d} holds fewer than 3 kernel supports; enlarge the domain"
+                    f"periodic axis {d} holds fewer than {cells / SOLVER_REACH:g} kernel"
+                    " supports; enlarge the domain"
                 )
         #: ``grid`` argument of the pair kernels (physics/pairs.py)
         self.grid_tuple = self.grid.kernel_tuple
@@ -145,7 +148,7 @@ class Simulation:
         self.fluid_cells = self.cells["fluid"]
         self.wall_cells = CellList(self.grid)
         self._walls_binned = False
-        #: per moving set, its particles in cells with a wall particle within one cell
+        #: per moving set, its particles in cells with a wall particle in their stencil
         #: (set in ``_bin``): the only ones the set-wall passes visit
         self.near_walls: dict[str, np.ndarray] = {}
 
@@ -161,7 +164,7 @@ class Simulation:
             cells.update(self.state.sets[name]["x"])
         if len(wall) and (walls_always or self.walls_moving or not self._walls_binned):
             self.wall_cells.update(wall["x"])
-            #: per cell, 1 where a wall particle is within one cell
+            #: per cell, 1 where a wall particle is in its stencil
             self.wall_near = self.wall_cells.neighbourhood_occupied()
             self._walls_binned = True
         if len(wall):

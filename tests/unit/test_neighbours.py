@@ -1,8 +1,17 @@
 """Cell lists and the per-step particle loops of the time loop against plain numpy."""
 
 import numpy as np
+import pytest
+from numba import njit
 
-from sphcli.physics.pairs import SPREAD, SPREAD_RUN, spread_index, spread_slots
+from sphcli.physics.pairs import (
+    SPREAD,
+    SPREAD_RUN,
+    cell_coords,
+    neighbour_row,
+    spread_index,
+    spread_slots,
+)
 from sphcli.physics.timestep import max_norms
 from sphcli.solver.neighbours import (
     CellGrid,
@@ -28,6 +37,59 @@ def test_cell_list_is_a_stable_sort_by_cell():
         counts = np.bincount(cells.cell_of, minlength=grid.total)
         np.testing.assert_array_equal(np.diff(cells.cell_start), counts)
         assert cells.cell_start[0] == 0 and cells.cell_start[-1] == len(x)
+
+
+@njit
+def _stencil_neighbour_counts(x, cells, grid, support):
+    """Per particle, how many particles (itself included) the pair loop of
+    physics/pairs.py finds within ``support``, with the nearest image on periodic axes."""
+    cell_of, cell_start, cell_order = cells
+    ncell, period, rows = grid
+    n, dim = x.shape
+    out = np.zeros(n, dtype=np.int64)
+    for i in range(n):
+        cx, cy, cz = cell_coords(cell_of[i], ncell)
+        for row in range(rows.shape[0]):
+            ok, sy, sz, lo0, hi0, sx0, lo1, hi1, sx1 = neighbour_row(
+                row, cx, cy, cz, grid, cell_start
+            )
+            if not ok:
+                continue
+            for part in range(2):
+                lo, hi, sx = (lo0, hi0, sx0) if part == 0 else (lo1, hi1, sx1)
+                for slot in range(lo, hi):
+                    j = cell_order[slot]
+                    r2 = (x[i, 0] - x[j, 0] + sx) ** 2 + (x[i, 1] - x[j, 1] + sy) ** 2
+                    if dim == 3:
+                        r2 += (x[i, 2] - x[j, 2] + sz) ** 2
+                    if r2 < support * support:
+                        out[i] += 1
+    return out
+
+
+@pytest.mark.parametrize("reach", [1, 2, 3])
+@pytest.mark.parametrize("dim", [2, 3])
+def test_stencil_finds_every_pair_within_the_support_once(dim, reach):
+    """At every reach, open and periodic axes, the cell-list pair loop finds exactly the
+    pairs within the support that an all-pairs search does (nearest images)."""
+    support = 0.13 if dim == 2 else 0.2
+    count = 1500 if dim == 2 else 1200
+    x = np.random.default_rng(11).uniform(0.0, 1.0, size=(count, dim))
+    for periodic in ([False] * dim, [True] + [False] * (dim - 1), [True] * dim):
+        grid = CellGrid.build(np.zeros(dim), np.ones(dim), support, periodic, reach)
+        assert np.all(grid.cell_size[:dim] >= support / reach)
+        assert grid.reach == reach and grid.radius >= support
+        cells = CellList(grid)
+        cells.update(x)
+        found = _stencil_neighbour_counts(
+            x, (cells.cell_of, cells.cell_start, cells.cell_order), grid.kernel_tuple, support
+        )
+        sep = x[:, None, :] - x[None, :, :]
+        for d in range(dim):
+            if periodic[d]:
+                sep[..., d] -= np.round(sep[..., d])
+        expected = ((sep * sep).sum(axis=2) < support * support).sum(axis=1)
+        np.testing.assert_array_equal(found, expected)
 
 
 def test_particles_in_marked_cells_matches_numpy():
