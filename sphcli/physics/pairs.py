@@ -76,9 +76,10 @@ def neighbour_row(r, cx, cy, cz, grid, cell_start):
     row's cells are contiguous in the cell list, so one range covers them, except on
     a periodic x axis within K cells of its ends, where the wrapped cells are a second
     range with their own shift (lo1 = hi1 when there is none; a periodic axis holds at
-    least 2 K + 1 cells, so that no cell is visited twice). Visiting a row as one or two ranges, not
-    three cells, is what keeps the loop as fast as the three nested loops it replaced
-    (one range per neighbour cell cost 10 % of the fluid pass of benchmark case a).
+    least 2 K + 1 cells, so that no cell is visited twice). Visiting a row as one or
+    two ranges, not cell by cell, is what keeps the loop as fast as the three nested
+    loops it replaced (one range per neighbour cell cost 10 % of the fluid pass of
+    benchmark case a, at K = 1).
     """
     ncell, period, rows = grid
     ky, sy, oky = wrap_cell(cy + rows[r, 0], ncell[1], period[1])

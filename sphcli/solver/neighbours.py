@@ -22,11 +22,14 @@ from numba import njit, prange
 from sphcli.physics.pairs import cell_coords, stencil_offsets, stencil_reach, wrap_cell
 
 #: the reach K of the solver's grid: cells of half the kernel support, searched 5^d
-#: around a particle. The cells tested cover 2.5^d supports^d instead of 3^d, 31 %
-#: fewer candidate pairs in 2D and 42 % in 3D (of which 28 % and 10 % lie within the
-#: support at K = 1, measured on benchmark cases n and c). Measured against K = 1 on
-#: one thread (scripts/bench.py --quick, one run each): the fluid pass of case a
-#: 14 % faster, of case c (3D) 14-18 %; the wall pass of case c 23-33 %.
+#: around a particle. The cells tested cover 2.5^d support^d instead of 3^d: 31 % fewer
+#: candidate pairs in 2D and 42 % in 3D (of which 28 % and 10 % lie within the support
+#: at K = 1, benchmark cases n and c). Against K = 1, stepping both alternately in one
+#: process (scripts/bench.py's cases, one / two threads): case a +12 % / +8 %, case n
+#: +4 % / +5 %, case c at 101k particles +13 % / +13 %; K = 3 gave a +6 % / +3 % and
+#: n +7 % / +8 %. The grid holds 4 (2D) or 8 (3D) times the cells of K = 1: at most 15
+#: per particle in the shipped cases, and 3D runs grow by 251 bytes per added particle
+#: (220-231 at K = 1, case c).
 SOLVER_REACH = 2
 
 
