@@ -15,6 +15,7 @@ import yaml
 
 from sphcli import __version__
 from sphcli.case import CaseError, case_from_dict, case_json_schema, load_case
+from sphcli.case.estimate import GRID_BYTES_PER_CELL
 from sphcli.case.loader import case_data
 
 EXIT_USAGE = 2
@@ -173,6 +174,11 @@ def validate(case_file, overrides):
     total = state.particle_count()
     nbytes = sum(a.nbytes for ps in state.sets.values() for a in ps.arrays.values())
     click.echo(f"  total {total} particles, state {nbytes / 2**20:.1f} MiB")
+    cells = sim.grid.total
+    click.echo(
+        f"  neighbour grid {cells} cells ({cells / max(total, 1):.2g} per particle),"
+        f" {cells * GRID_BYTES_PER_CELL / 2**20:.1f} MiB"
+    )
     c_fluid, c_solid = wave_speeds(case)
     speeds = [f"c_s = {c_fluid:.4g} m/s"] if c_fluid else []
     speeds += [f"c_l = {c_solid:.4g} m/s"] if c_solid else []

@@ -7,6 +7,12 @@ kernel support needs: ``N ~ A / dx^(d-1) * ceil(support / dx)`` with support ``2
 cylinders and polygons; shapes read from files (meshes, heightmaps) count as the whole
 domain (an upper bound: nothing is read here). Inlets add the particles they bring in
 over their active time, for constant inflow velocities.
+
+The solver's neighbour grid covers the whole domain, whatever it holds: cells of edge
+support / K (K = ``SOLVER_REACH``, solver/neighbours.py), padded by one support on
+open axes, each holding the int64 cell start of the fluid's and the walls' cell lists
+and a one-byte mark. A domain far larger than its particles needs more memory for its
+grid than for them (``grid_cells``).
 """
 
 from __future__ import annotations
@@ -24,8 +30,11 @@ from sphcli.case.models import (
     SphereShape,
     UnionShape,
 )
+from sphcli.solver.neighbours import SOLVER_REACH
 
 DEFAULT_BYTES_PER_PARTICLE = 600
+#: the fluid's and the walls' cell starts (int64) and the walls' mark (uint8) per cell
+GRID_BYTES_PER_CELL = 17
 
 
 def _box_measures(lo: list[float], hi: list[float], open_faces: list[str] = ()) -> tuple:
@@ -100,6 +109,18 @@ def estimate_particles(case: Case) -> dict[str, int]:
     return counts
 
 
+def grid_cells(case: Case) -> int:
+    """Cells of the solver's neighbour grid over the case's domain (module docstring)."""
+    support = case.particles.support_radius
+    cells = 1
+    for lo, hi, periodic in zip(
+        case.domain.min, case.domain.max, case.domain.periodic, strict=True
+    ):
+        across = (hi - lo) * SOLVER_REACH / support
+        cells *= max(math.floor(across), 1) if periodic else math.ceil(across) + 2 * SOLVER_REACH
+    return cells
+
+
 def available_memory() -> int | None:
     """Bytes of memory available now (MemAvailable), or None when unknown."""
     try:
@@ -118,25 +139,27 @@ def available_memory() -> int | None:
 def check_memory(case: Case, bytes_per_particle: int = DEFAULT_BYTES_PER_PARTICLE) -> dict:
     """Refuse a case whose particles would not fit in memory.
 
-    Returns ``{"particles", "bytes", "available"}``; raises ``CaseError`` at
+    Returns ``{"particles", "cells", "bytes", "available"}``; raises ``CaseError`` at
     ``particles.spacing`` when the estimate exceeds the available memory.
     """
     from sphcli.case.loader import CaseError, line_for
 
     total = sum(estimate_particles(case).values())
-    need = total * bytes_per_particle
+    cells = grid_cells(case)
+    need = total * bytes_per_particle + cells * GRID_BYTES_PER_CELL
     available = available_memory()
     if available is not None and need > available:
         source = case.source_path
         raise CaseError(
-            f"about {total:.3g} particles need about {_human(need)} of memory"
-            f" ({bytes_per_particle} bytes each), but only {_human(available)} is available:"
-            " use a larger spacing",
+            f"about {total:.3g} particles ({bytes_per_particle} bytes each) and a neighbour"
+            f" grid of {cells:.3g} cells ({GRID_BYTES_PER_CELL} bytes each) need about"
+            f" {_human(need)} of memory, but only {_human(available)} is available: use a"
+            " larger spacing, or a domain closer to the bodies",
             file=source if source is not None else "<case>",
             path="particles.spacing",
             line=line_for(("particles", "spacing"), case._lines),
         )
-    return {"particles": total, "bytes": need, "available": available}
+    return {"particles": total, "cells": cells, "bytes": need, "available": available}
 
 
 def _human(n: float) -> str:

@@ -208,6 +208,22 @@ def test_error_str_is_one_line_per_problem(tmp_path):
     assert (err.file, err.line, err.path) == (str(path), 30, "bodies[3].shape.radius")
 
 
+def test_memory_check_counts_the_neighbour_grid(tmp_path):
+    """A domain far larger than its bodies is refused for its grid's memory, and the
+    estimate's cell count is the solver's (``estimate.grid_cells``)."""
+    from sphcli.case.estimate import grid_cells
+    from sphcli.setup import build_simulation
+
+    case = load_case(GOOD)
+    assert grid_cells(case) == build_simulation(case).grid.total
+    path = tmp_path / "c.yaml"
+    path.write_text(GOOD.read_text().replace("max: [1.1, 1.1]}", "max: [1.0e4, 1.0e4]}"))
+    with pytest.raises(CaseError, match="neighbour grid of .* cells") as info:
+        load_case(path)
+    assert info.value.path == "particles.spacing"
+    assert "a domain closer to the bodies" in str(info.value)
+
+
 def test_memory_check_can_be_skipped(tmp_path):
     path = tmp_path / "c.yaml"
     path.write_text(GOOD.read_text().replace("spacing: 0.02", "spacing: 1.0e-7"))
