@@ -8,3 +8,5 @@
 - `lattice`: the particle lattice ``origin + (k + 1/2) * spacing``, fills of shapes, wall
   bands behind a surface with their normals, and removal of points near other points.
 """
+
+from sphcli import kernel_cache  # noqa: F401  (numba's cache folder, before any kernel)
