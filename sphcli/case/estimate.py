@@ -30,7 +30,7 @@ from sphcli.case.models import (
     SphereShape,
     UnionShape,
 )
-from sphcli.solver.neighbours import SOLVER_REACH
+from sphcli.solver.neighbours import SOLVER_REACH, CellGrid
 
 DEFAULT_BYTES_PER_PARTICLE = 600
 #: the fluid's and the walls' cell starts (int64) and the walls' mark (uint8) per cell
@@ -111,14 +111,9 @@ def estimate_particles(case: Case) -> dict[str, int]:
 
 def grid_cells(case: Case) -> int:
     """Cells of the solver's neighbour grid over the case's domain (module docstring)."""
+    domain = case.domain
     support = case.particles.support_radius
-    cells = 1
-    for lo, hi, periodic in zip(
-        case.domain.min, case.domain.max, case.domain.periodic, strict=True
-    ):
-        across = (hi - lo) * SOLVER_REACH / support
-        cells *= max(math.floor(across), 1) if periodic else math.ceil(across) + 2 * SOLVER_REACH
-    return cells
+    return CellGrid.build(domain.min, domain.max, support, domain.periodic, SOLVER_REACH).total
 
 
 def available_memory() -> int | None:

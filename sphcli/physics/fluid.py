@@ -101,7 +101,7 @@ from numba import njit, prange
 
 from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import FieldSpec, PhysicsModule
-from sphcli.physics.pairs import cell_coords, neighbour_row
+from sphcli.physics.pairs import cell_coords, neighbour_row, symmetric_cofactors
 from sphcli.physics.shifting import (
     SHIFTING_FIELDS,
     apply_shifting,
@@ -207,30 +207,14 @@ def renormalised_pressure_gradient(axes, fluid, cells, grid, kern, gravity, grad
                         m12 -= vf * ry * rz
                         m22 -= vf * rz * rz
         # G = (-M)^-1 b by cofactors of the symmetric -M
+        c00, c01, c02, c11, c12, c22, det = symmetric_cofactors(m00, m01, m02, m11, m12, m22, three)
         if three:
-            c00 = m11 * m22 - m12 * m12
-            c01 = m02 * m12 - m01 * m22
-            c02 = m01 * m12 - m02 * m11
-            c11 = m00 * m22 - m02 * m02
-            c12 = m01 * m02 - m00 * m12
-            c22 = m00 * m11 - m01 * m01
-            det = m00 * c00 + m01 * c01 + m02 * c02
             mean = (m00 + m11 + m22) / 3.0
-            posed = mean > MIN_RENORMALISATION_MEAN and det > (
-                MIN_RENORMALISATION_ISOTROPY * mean * mean * mean
-            )
+            isotropic = det > MIN_RENORMALISATION_ISOTROPY * mean * mean * mean
         else:
-            c00 = m11
-            c01 = -m01
-            c02 = 0.0
-            c11 = m00
-            c12 = 0.0
-            c22 = 0.0
-            det = m00 * m11 - m01 * m01
             mean = 0.5 * (m00 + m11)
-            posed = mean > MIN_RENORMALISATION_MEAN and det > (
-                MIN_RENORMALISATION_ISOTROPY * mean * mean
-            )
+            isotropic = det > MIN_RENORMALISATION_ISOTROPY * mean * mean
+        posed = mean > MIN_RENORMALISATION_MEAN and isotropic
         if posed:
             inv = 1.0 / det
             grad_p[i, 0] = (c00 * b0 + c01 * b1 + c02 * b2) * inv

@@ -107,6 +107,21 @@ def neighbour_row(r, cx, cy, cz, grid, cell_start):
 
 
 @njit(cache=True, inline="always")
+def symmetric_cofactors(m00, m01, m02, m11, m12, m22, three):
+    """(c00, c01, c02, c11, c12, c22, det) of the symmetric matrix M with upper
+    triangle m: its cofactors and determinant, so that M^-1 = C / det (in 2D those of
+    the upper 2 x 2 block, with c02 = c12 = c22 = 0). The moment matrices of the
+    kernel-gradient corrections are inverted with it (physics/solid.py, physics/fluid.py)."""
+    if not three:
+        return m11, -m01, 0.0, m00, 0.0, 0.0, m00 * m11 - m01 * m01
+    c00 = m11 * m22 - m12 * m12
+    c01 = m02 * m12 - m01 * m22
+    c02 = m01 * m12 - m02 * m11
+    det = m00 * c00 + m01 * c01 + m02 * c02
+    return c00, c01, c02, m00 * m22 - m02 * m02, m01 * m02 - m00 * m12, m00 * m11 - m01 * m01, det
+
+
+@njit(cache=True, inline="always")
 def wrap_cell(k, n, period):
     """(cell coordinate, separation shift [m], inside) for coordinate ``k`` of ``n``."""
     if k < 0:

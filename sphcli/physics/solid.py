@@ -128,7 +128,7 @@ from numba import njit, prange
 from sphcli.physics.boundary import coulomb_friction, wall_side, weighted_wall_force
 from sphcli.physics.kernels import kernel_wf
 from sphcli.physics.module import FieldSpec, PhysicsModule
-from sphcli.physics.pairs import cell_coords, neighbour_row
+from sphcli.physics.pairs import cell_coords, neighbour_row, symmetric_cofactors
 from sphcli.physics.timestep import max_norms
 
 
@@ -373,25 +373,12 @@ def inverse_moments(m00, m01, m02, m11, m12, m22, three):
     b11, b12, b22), or the identity where M is nearly singular: det M is 1 inside a
     body, about 0.2 at a corner of a 2D lattice and 0.03 in 3D; below 0.01 (2D) or
     0.001 (3D) the neighbours nearly lie on a line or a plane."""
-    if not three:
-        det = m00 * m11 - m01 * m01
-        if not abs(det) > 0.01:
-            return 1.0, 0.0, 0.0, 1.0, 0.0, 1.0
-        return m11 / det, -m01 / det, 0.0, m00 / det, 0.0, 1.0
-    c00 = m11 * m22 - m12 * m12
-    c01 = m12 * m02 - m01 * m22
-    c02 = m01 * m12 - m11 * m02
-    det = m00 * c00 + m01 * c01 + m02 * c02
-    if not abs(det) > 0.001:
+    c00, c01, c02, c11, c12, c22, det = symmetric_cofactors(m00, m01, m02, m11, m12, m22, three)
+    if not abs(det) > (0.001 if three else 0.01):
         return 1.0, 0.0, 0.0, 1.0, 0.0, 1.0
-    return (
-        c00 / det,
-        c01 / det,
-        c02 / det,
-        (m00 * m22 - m02 * m02) / det,
-        (m02 * m01 - m00 * m12) / det,
-        (m00 * m11 - m01 * m01) / det,
-    )
+    if not three:
+        return c00 / det, c01 / det, 0.0, c11 / det, 0.0, 1.0
+    return c00 / det, c01 / det, c02 / det, c11 / det, c12 / det, c22 / det
 
 
 @njit(parallel=True, fastmath=True, cache=True)

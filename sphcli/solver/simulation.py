@@ -134,11 +134,12 @@ class Simulation:
                     lo[d] = min(lo[d], wall_x[:, d].min())
                     hi[d] = max(hi[d], wall_x[:, d].max())
         self.grid = CellGrid.build(lo, hi, cfg.support, cfg.periodic, SOLVER_REACH)
-        cells = 2 * SOLVER_REACH + 1  # a periodic row visits no cell twice
+        reach = self.grid.reach
+        cells = 2 * reach + 1  # a periodic row visits no cell twice
         for d in range(cfg.dim):
             if cfg.periodic[d] and self.grid.ncell[d] < cells:
                 raise ValueError(
-                    f"periodic axis {d} holds fewer than {cells / SOLVER_REACH:g} kernel"
+                    f"periodic axis {d} holds fewer than {cells / reach:g} kernel"
                     " supports; enlarge the domain"
                 )
         #: ``grid`` argument of the pair kernels (physics/pairs.py)
