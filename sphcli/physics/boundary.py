@@ -398,6 +398,9 @@ def mdbc_wall_density(axes, ghost, fluid, cells, grid, kern, limits, scratch, rh
     """
     min_sum, min_det = limits
     xg, cell_of_g, arm, target = ghost
+    # unpacked here and rebuilt in the loop: a tuple holding the kernel tag cannot
+    # enter a parallel loop whole (physics/pairs.py)
+    kernel, h, norm, support = kern
     three = len(axes) == 3
     n = 4 if three else 3
     rows, slots = spread_slots(xg.shape[0])
@@ -409,7 +412,9 @@ def mdbc_wall_density(axes, ghost, fluid, cells, grid, kern, limits, scratch, rh
         b = scratch[g, :, n]
         a[:, :] = 0.0
         b[:] = 0.0
-        _gather_moments(xg[g], cell_of_g[g], three, fluid, cells, grid, kern, a, b)
+        _gather_moments(
+            xg[g], cell_of_g[g], three, fluid, cells, grid, (kernel, h, norm, support), a, b
+        )
         if a[0, 0] >= min_sum:
             rho_w[target[g]] = _first_order_density(a, b, n, arm[g], min_det)
 

@@ -117,8 +117,12 @@ def viscous_xi(dim: int) -> float:
 
 
 @njit(parallel=True, cache=True)
-def tait_pressure(rho, material, rho0, b_coef, gamma, p_background, p, p_over_rho2):
-    """P = B [(rho / rho0)^gamma - 1] + P_b, with B = rho0 c_s^2 / gamma; also P / rho^2."""
+def tait_pressure(
+    rho, material, rho0, b_coef, gamma, p_background, p, p_over_rho2, mass=None, volume=None
+):
+    """P = B [(rho / rho0)^gamma - 1] + P_b, with B = rho0 c_s^2 / gamma; also P / rho^2,
+    and the volume m / rho where ``volume`` is given (the fused pass reads it for every
+    neighbour: one division per particle instead of one per pair)."""
     for i in prange(rho.shape[0]):
         m = material[i]
         ratio = rho[i] / rho0[m]
@@ -133,6 +137,8 @@ def tait_pressure(rho, material, rho0, b_coef, gamma, p_background, p, p_over_rh
         pi = b_coef[m] * (r7 - 1.0) + p_background[m]
         p[i] = pi
         p_over_rho2[i] = pi / (rho[i] * rho[i])
+        if volume is not None:
+            volume[i] = mass[i] / rho[i]
 
 
 #: -M_a is the identity for a full support; its mean eigenvalue tr(-M_a) / d is about
@@ -250,7 +256,7 @@ def fluid_fluid_rates(
     viscosity; overwrites ``drho`` and ``acc`` (gravity included).
 
     Arguments (tuples built once, physics/pairs.py): ``fluid`` = (x, v, rho, p, P/rho^2,
-    mass, material); ``cells`` = (cell_of, cell_start, cell_order) of the fluid;
+    mass, material, volume m / rho); ``cells`` = (cell_of, cell_start, cell_order) of the fluid;
     ``grid`` = (ncell, period); ``kern`` = (kernel, h, norm, support); ``mats`` =
     (rho0, c_s, pair viscosity 4 mu_a mu_b / (mu_a + mu_b)) per material (pair);
     ``scheme`` = (xi, eta^2, alpha, delta, spacing, Morris viscosity: Morris' term in
@@ -277,7 +283,7 @@ def fluid_fluid_rates(
       (``renormalised_pressure_gradient``, at the same positions and pressures); None:
       G = rho g (module docstring).
     Terms whose coefficient is zero (delta, every viscosity) are skipped."""
-    x, v, rho, p, p_over_rho2, mass, material = fluid
+    x, v, rho, p, p_over_rho2, mass, material, volume = fluid
     cell_of, cell_start, cell_order = cells
     ncell, period, offsets = grid
     kernel, h, norm, support = kern
@@ -296,6 +302,9 @@ def fluid_fluid_rates(
     if mu is not None:
         viscous = True
     diffusive = delta > 0.0
+    # one sound speed for every material (the usual case): the pair's mean is c_a, and
+    # the pair loop skips the neighbour's material lookup (7 % of this pass, case a)
+    one_sound_speed = sound_speed.min() == sound_speed.max()
     kirchhoff = False
     if heat is not None:
         kirchhoff = heat[2].shape[0] > 0
@@ -306,6 +315,7 @@ def fluid_fluid_rates(
         cx, cy, cz = cell_coords(cell_of[i], ncell)
         mi = material[i]
         rhoi = rho[i]
+        inv_rho_i = 1.0 / rhoi
         pri = p_over_rho2[i]
         pi_ = p[i]
         ci = sound_speed[mi]
@@ -390,9 +400,9 @@ def fluid_fluid_rates(
                             if three:
                                 lin += (grad_p[i, 2] + grad_p[j, 2]) * rz
                         psi = (2.0 * (pi_ - p[j]) - lin) * inv_c2
-                        dr += diff * (mj / rhoj) * psi * r2 * f * inv
+                        dr += diff * volume[j] * psi * r2 * f * inv
                     if grad_v is not None or shift_out is not None:
-                        vj = mj / rhoj
+                        vj = volume[j]
                         gx = vj * f * rx
                         gy = vj * f * ry
                         gz = vj * f * rz
@@ -421,18 +431,18 @@ def fluid_fluid_rates(
                     if heat is not None:
                         if kirchhoff and material[j] == mi:
                             # one material with k(T): 2 (phi_a - phi_b) (thermal.py)
-                            heat_sum += mj / rhoj * 2.0 * (phi_i - heat[2][j]) * f * r2 * inv
+                            heat_sum += volume[j] * 2.0 * (phi_i - heat[2][j]) * f * r2 * inv
                         else:
                             # Cleary & Monaghan (1999); 0 when either particle has k = 0
                             cond_j = heat[1][j]
                             cond_ij = 4.0 * cond_i * cond_j / max(cond_i + cond_j, 1e-300)
-                            heat_sum += mj / rhoj * cond_ij * (temp_i - heat[0][j]) * f * r2 * inv
+                            heat_sum += volume[j] * cond_ij * (temp_i - heat[0][j]) * f * r2 * inv
                     # pressure, artificial and Cleary viscosity
                     coef = pri + p_over_rho2[j]
                     # approaching pairs only, written without a branch: in a developed
                     # flow the sign of ur is random, and the mispredicted jump cost 26 %
                     # of this pass (benchmark case a after 700 steps)
-                    cbar = 0.5 * (ci + sound_speed[material[j]])
+                    cbar = ci if one_sound_speed else 0.5 * (ci + sound_speed[material[j]])
                     coef -= alpha * cbar * h * min(ur, 0.0) * inv * 2.0 / (rhoi + rhoj)
                     if viscous:
                         if mu is not None:
@@ -442,7 +452,7 @@ def fluid_fluid_rates(
                             mu2 = visc_pair[mi, material[j]]
                         if morris:
                             # Morris et al. (1997), along v_ab (module docstring)
-                            mv = mj * mu2 / (rhoi * rhoj) * f
+                            mv = volume[j] * mu2 * inv_rho_i * f
                             ax += mv * ux
                             ay += mv * uy
                             az += mv * uz
@@ -511,6 +521,7 @@ class FluidModule(PhysicsModule):
             FieldSpec("acc", vector=True, unit="m/s^2"),
             FieldSpec("drho", unit="kg/m^3/s"),
             FieldSpec("p_over_rho2", unit="Pa m^6/kg^2"),
+            FieldSpec("volume", unit="m^3 (m^2 in 2D)"),
         )
         if self.rheology:
             specs += (FieldSpec("grad_v", tensor=True, unit="1/s"),)
@@ -567,6 +578,8 @@ class FluidModule(PhysicsModule):
             mats.p_background,
             fluid["p"],
             fluid["p_over_rho2"],
+            fluid["mass"],
+            fluid["volume"],
         )
 
     def rates(self, sim, time):
@@ -596,6 +609,7 @@ class FluidModule(PhysicsModule):
                 fluid["p_over_rho2"],
                 fluid["mass"],
                 fluid["material"],
+                fluid["volume"],
             ),
             (cells.cell_of, cells.cell_start, cells.cell_order),
             sim.grid_tuple,

@@ -6,8 +6,10 @@ integrates to one over the plane (d = 2) or space (d = 3).
 
 Inside numba kernels the pair loops need, for one pair, W and
 F = (1/r) dW/dr [1/m^(d+2)], so that grad_a W_ab = r_ab * F. ``kernel_wf`` returns
-both from one switch on the integer kernel id, so one compiled loop serves every
-kernel (no specialisation per kernel, see STYLE.md).
+both from one switch on the kernel. The pair kernels receive the kernel as its tag
+(``kernel_tag``: a tuple whose length is the id, part of its numba type), so each pass
+is compiled for the case's kernel and the switch folds away; it takes the integer id
+as well (Python callers, the tests).
 
 References:
 - Wendland C2: H. Wendland, Adv. Comput. Math. 4 (1995) 389; in SPH form as used by
@@ -19,7 +21,8 @@ References:
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, types
+from numba.extending import overload
 
 WENDLAND_C2 = 0
 CUBIC_SPLINE = 1
@@ -57,6 +60,29 @@ def normalisation(kind: int, dim: int, h: float) -> float:
     return _SIGMA[kind][dim] / h**dim
 
 
+def kernel_tag(kind: int) -> tuple[int, ...]:
+    """The kernel as the pair kernels receive it (``SolverConfig.kern``): kind + 1 zeros.
+
+    The switch of ``kernel_wf`` on a tag is decided when the pass is compiled, as
+    ``len(axes)`` decides the dimension (physics/pairs.py): on benchmark case a the fluid
+    pass is 8-15 % faster than with the integer id read at run time (2026-12-25). A case
+    with another kernel compiles its own passes once."""
+    return (0,) * (kind + 1)
+
+
+def _kernel_kind(kernel):
+    """The integer id of ``kernel``, an id or a ``kernel_tag`` (compiled only)."""
+    raise NotImplementedError("compiled code only")
+
+
+@overload(_kernel_kind, inline="always")
+def _kernel_kind_impl(kernel):
+    if isinstance(kernel, types.BaseTuple):
+        kind = len(kernel) - 1
+        return lambda kernel: kind
+    return lambda kernel: kernel
+
+
 @njit(cache=True, inline="always")
 def kernel_wf(kind, q, norm, h):
     """W and F = (1/r) dW/dr for one pair at q = r/h.
@@ -66,7 +92,10 @@ def kernel_wf(kind, q, norm, h):
     Wendland C2:  w = (1 - q/2)^4 (1 + 2q),             dw/dq = -5 q (1 - q/2)^3
     cubic spline: w = 1 - 3/2 q^2 + 3/4 q^3 (q < 1),    1/4 (2 - q)^3 (1 <= q < 2)
     quintic:      w = (3-q)^5 - 6 (2-q)^5 + 15 (1-q)^5, terms dropped where negative
+
+    ``kind`` is the integer id or its ``kernel_tag``.
     """
+    kind = _kernel_kind(kind)
     if kind == 0:
         if q >= 2.0:
             return 0.0, 0.0

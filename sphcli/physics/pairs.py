@@ -19,14 +19,17 @@ rows) as slot ranges; on a periodic axis it returns the shift to add to the sepa
 x_i - x_j so that the nearest image is used (``wrap_cell``, per axis).
 
 Arguments that travel together are tuples built once (``SolverConfig``): a kernel gets
-``kern = (kernel id, h, sigma_d / h^d, support radius)`` and ``grid = (ncell, period,
+``kern = (kernel tag, h, sigma_d / h^d, support radius)`` and ``grid = (ncell, period,
 rows)`` (``stencil_offsets``).
 Two numba 0.68 pitfalls of tuples of arrays in parallel kernels, both seen here (the
 writes inside ``prange`` are silently lost; reads are fine): an output must not travel
 in a tuple whose members all have one type (a UniTuple), and an output tuple must be
 unpacked before the ``prange`` loop, not inside it. Tuples of outputs here mix ranks,
 e.g. (drho, acc), and are unpacked at the top; a lone output, such as dH/dt beside
-the (T, k) tuple, is its own argument.
+the (T, k) tuple, is its own argument. A third: a tuple that holds a tuple, such as
+``kern`` with its kernel tag (physics/kernels.py ``kernel_tag``), cannot be used whole
+inside a ``prange`` loop (numba raises "scalar type ... given for non scalar
+argument"); unpack it before the loop.
 
 Every pair kernel takes ``axes = tuple(range(d))`` as its first argument. Its length
 is part of its numba type, so each kernel is compiled once per dimension with

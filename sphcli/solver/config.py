@@ -8,6 +8,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from sphcli.physics.kernels import kernel_tag
+
 
 @dataclass
 class MaterialTable:
@@ -126,9 +128,10 @@ class SolverConfig:
         return self.gravity * 0.5 * (np.sin(np.pi * (t / self.gravity_ramp - 0.5)) + 1.0)
 
     @property
-    def kern(self) -> tuple[int, float, float, float]:
-        """(kernel id, h, sigma_d / h^d, support) for the pair kernels (physics/pairs.py)."""
-        return (self.kernel, self.h, self.norm, self.support)
+    def kern(self) -> tuple[tuple[int, ...], float, float, float]:
+        """(kernel tag, h, sigma_d / h^d, support) for the pair kernels (physics/pairs.py;
+        the tag: physics/kernels.py ``kernel_tag``)."""
+        return (kernel_tag(self.kernel), self.h, self.norm, self.support)
 
     @property
     def scheme(self) -> tuple[float, float, float, float, float, bool]:

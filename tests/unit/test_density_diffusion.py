@@ -85,7 +85,7 @@ def _diffusion_rate(x, p, gravity, renormalised):
     drho = np.zeros(n)
     fluid_fluid_rates(
         pair_axes(dim),
-        (x, np.zeros((n, dim)), rho, p, p / rho**2, mass, np.zeros(n, dtype=np.int64)),
+        (x, np.zeros((n, dim)), rho, p, p / rho**2, mass, np.zeros(n, dtype=np.int64), mass / rho),
         cells,
         grid,
         kern,

@@ -45,7 +45,7 @@ def _rates(
     visc_pair = np.array([[2.0 * mu]])
     fluid_fluid_rates(
         pair_axes(dim),
-        (x, v, rho, p, pr, mass, material),
+        (x, v, rho, p, pr, mass, material, mass / rho),
         (cells.cell_of, cells.cell_start, cells.cell_order),
         grid.kernel_tuple,
         (kind, h, K.normalisation(kind, dim, h), support),

@@ -39,6 +39,18 @@ def test_derivative_matches_finite_difference(kind, dim):
 
 
 @pytest.mark.parametrize("kind", KINDS)
+def test_kernel_tag_selects_the_same_kernel_as_its_id(kind):
+    """The pair kernels get the kernel as its tag (compiled per kernel); W and F are
+    those of the integer id to the last bit, inside, at and beyond the support."""
+    h = 1.3
+    norm = K.normalisation(kind, 3, h)
+    tag = K.kernel_tag(kind)
+    assert len(tag) == kind + 1
+    for q in [0.0, 1e-13, 0.4, 1.0, 1.7, 2.0, 2.5, 3.0, 3.4]:
+        assert K.kernel_wf(tag, q, norm, h) == K.kernel_wf(kind, q, norm, h)
+
+
+@pytest.mark.parametrize("kind", KINDS)
 def test_zero_beyond_support(kind):
     h = 1.0
     norm = K.normalisation(kind, 2, h)

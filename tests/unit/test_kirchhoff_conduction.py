@@ -67,7 +67,7 @@ def _heat_rates(x, temperature, table, kirchhoff, kind=K.QUINTIC_SPLINE, h=2.0, 
     dH = np.zeros(n)
     fluid_fluid_rates(
         pair_axes(dim),
-        (x, np.zeros_like(x), rho, p, pr, np.ones(n), material),
+        (x, np.zeros_like(x), rho, p, pr, np.ones(n), material, 1.0 / rho),
         (cells.cell_of, cells.cell_start, cells.cell_order),
         grid.kernel_tuple,
         (kind, h, K.normalisation(kind, dim, h), support),

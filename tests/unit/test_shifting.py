@@ -65,7 +65,7 @@ class _Slab:
         cells.update(x)
         fluid_fluid_rates(
             pair_axes(2),
-            (x, np.zeros_like(x), rho, p, pr, np.full(n, DX * DX), material),
+            (x, np.zeros_like(x), rho, p, pr, np.full(n, DX * DX), material, DX * DX / rho),
             (cells.cell_of, cells.cell_start, cells.cell_order),
             grid.kernel_tuple,
             (self.kind, self.h, K.normalisation(self.kind, 2, self.h), self.support),
