@@ -228,11 +228,18 @@ def floor_wall_density(rho, material, rho0):
             rho[k] = r0
 
 
-@njit(parallel=True, fastmath=True, cache=True)
+@njit(parallel=True, cache=True)
 def wall_continuity(axes, wall, fluid, cells, grid, kern, drho_w):
     """Dynamic and mDBC wall particles: d rho_k / dt = sum_f m_f (v_k - v_f) . grad_k W_kf
     (0 for wall-force particles, which carry no density; mDBC particles keep the
     integrated density only where their ghost node has no fluid, ``mdbc_wall_density``).
+
+    Compiled without fastmath: with it, the code numba compiled afresh and the code it
+    loaded from its cache summed differently (d rho / dt of the walls 1 ulp apart after
+    one step of benchmark case a, so a run's result depended on whether its kernels were
+    cached; the corner throw of tests/validation/no_leak leaked one particle of 512 when
+    compiled afresh). Without it the two agree over 60 steps in every field, at no
+    measurable cost (2026-12-25).
 
     ``wall`` = (x, v, method) of the walls, ``fluid`` = (x, v, mass), ``cells`` = (cell_of of
     the walls, cell_start and cell_order of the fluid); ``grid``, ``kern`` as in

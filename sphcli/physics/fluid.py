@@ -126,7 +126,8 @@ def tait_pressure(
     # gamma = 7 for every material (water, the usual case) is decided once, outside the
     # loop: tested per particle, LLVM evaluates the general power exp(gamma ln ratio)
     # for every particle (not ratio**gamma either: the pow call is speculated the same
-    # way). Measured on 20,000 particles at one thread: 27 us against 222 us.
+    # way). Measured on 20,000 particles at one thread, volumes included: 66 us, against
+    # 222 us with gamma tested per particle (2026-12-25).
     seventh = np.all(gamma == 7.0)
     for i in prange(rho.shape[0]):
         m = material[i]
@@ -138,10 +139,9 @@ def tait_pressure(
             r7 = np.exp(gamma[m] * np.log(ratio))
         pi = b_coef[m] * (r7 - 1.0) + p_background[m]
         p[i] = pi
-        inv_rho = 1.0 / rho[i]
-        p_over_rho2[i] = pi * inv_rho * inv_rho
+        p_over_rho2[i] = pi / (rho[i] * rho[i])
         if volume is not None:
-            volume[i] = mass[i] * inv_rho
+            volume[i] = mass[i] / rho[i]
 
 
 #: -M_a is the identity for a full support; its mean eigenvalue tr(-M_a) / d is about
