@@ -85,6 +85,17 @@ shear stress is that of a no-slip surface at the wall and not half a spacing beh
 the wall; with it the Poiseuille and Couette validations are stable at the viscous
 time-step limit of integrator.py). Free-slip walls leave out the viscous terms. The
 wall-gathers-fluid pass computes d rho_k / dt for dynamic particles.
+
+The wall kernels are compiled without fastmath. With it, the code numba compiled afresh
+and the code it loaded from its cache summed differently, so a run's result depended
+on whether its kernels were cached: d rho / dt of the walls 1 ulp apart after one step
+of benchmark case a (``wall_continuity``), and in case m (``mdbc_wall_density``) and
+3D case c (``fluid_wall_rates``) within 60 and 30 steps. With the Tait pressure's
+P / rho^2 written as P (1 / rho)^2 (tried), the corner throw of tests/validation/no_leak
+leaked one particle of 512 when compiled afresh and none from the cache. Without it
+every field agrees over those steps in cases a, m and c (n, h and s agreed with
+fastmath left in their kernels). It costs the fluid-wall pass about a third of its
+time, 1.5 % of case a's step (2026-12-25).
 """
 
 import numpy as np
@@ -234,12 +245,7 @@ def wall_continuity(axes, wall, fluid, cells, grid, kern, drho_w):
     (0 for wall-force particles, which carry no density; mDBC particles keep the
     integrated density only where their ghost node has no fluid, ``mdbc_wall_density``).
 
-    Compiled without fastmath: with it, the code numba compiled afresh and the code it
-    loaded from its cache summed differently (d rho / dt of the walls 1 ulp apart after
-    one step of benchmark case a, so a run's result depended on whether its kernels were
-    cached; the corner throw of tests/validation/no_leak leaked one particle of 512 when
-    compiled afresh). Without it the two agree over 60 steps in every field, at no
-    measurable cost (2026-12-25).
+    Compiled without fastmath (module docstring).
 
     ``wall`` = (x, v, method) of the walls, ``fluid`` = (x, v, mass), ``cells`` = (cell_of of
     the walls, cell_start and cell_order of the fluid); ``grid``, ``kern`` as in
@@ -371,7 +377,7 @@ def _gather_moments(point, cell, three, fluid, cells, grid, kern, a, b):
                         a[p, 3] -= vol * phi * rz
 
 
-@njit(parallel=True, fastmath=True, cache=True)
+@njit(parallel=True, cache=True)
 def mdbc_wall_density(axes, ghost, fluid, cells, grid, kern, limits, scratch, rho_w):
     """mDBC walls: the density of each wall particle k extrapolated from its ghost node.
 
@@ -426,7 +432,7 @@ def mdbc_wall_density(axes, ghost, fluid, cells, grid, kern, limits, scratch, rh
             rho_w[target[g]] = _first_order_density(a, b, n, arm[g], min_det)
 
 
-@njit(parallel=True, fastmath=True, cache=True)
+@njit(parallel=True, cache=True)
 def fluid_wall_rates(
     axes, fluid, wall, cells, grid, kern, wall_consts, mats, scheme, out, shift_out, grad_v, mu
 ):
@@ -611,7 +617,7 @@ def fluid_wall_rates(
             acc[i, 2] += az
 
 
-@njit(parallel=True, fastmath=True, cache=True)
+@njit(parallel=True, cache=True)
 def wall_reaction(axes, wall, fluid, cells, grid, kern, wall_consts, mats, scheme, mu, force):
     """Force of the fluid on each wall particle [N]: minus the mass times the pair
     accelerations that ``fluid_wall_rates`` gives the fluid, gathered by the wall.
