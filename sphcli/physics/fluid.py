@@ -260,7 +260,7 @@ def fluid_fluid_rates(
 
     Arguments (tuples built once, physics/pairs.py): ``fluid`` = (x, v, rho, p, P/rho^2,
     mass, material, volume m / rho); ``cells`` = (cell_of, cell_start, cell_order) of the fluid;
-    ``grid`` = (ncell, period); ``kern`` = (kernel, h, norm, support); ``mats`` =
+    ``grid`` = (ncell, period); ``kern`` = (kernel tag, h, norm, support); ``mats`` =
     (rho0, c_s, pair viscosity 4 mu_a mu_b / (mu_a + mu_b)) per material (pair);
     ``scheme`` = (xi, eta^2, alpha, delta, spacing, Morris viscosity: Morris' term in
     place of Cleary's); ``out`` = (drho, acc).
