@@ -49,12 +49,16 @@ def test_bubbles_restart_bit_for_bit(tmp_path, integrator):
     assert pvd_parts(split) == pvd_parts(straight)
 
 
-@pytest.mark.parametrize("integrator", ["predictor_corrector", "symplectic"])
+@pytest.mark.parametrize(
+    "integrator", [pytest.param("predictor_corrector", marks=pytest.mark.slow), "symplectic"]
+)
 def test_bubbles_meeting_walls_and_grains_restart_bit_for_bit(tmp_path, integrator):
     """Bubbles bouncing off and resting under a wall block and bouncing off grains,
     which take the impulses (tests/data/bubbles_grains_restart_2d.yaml), restart bit
     for bit: the bubbles and the grains (their velocities, angular momenta and spheres),
-    as ``straight_and_split`` compares every array of the state."""
+    as ``straight_and_split`` compares every array of the state. The predictor-corrector
+    run (62 s, the default suite's longest test) is a slow test; the default suite keeps
+    the symplectic one here and both integrators in ``test_bubbles_restart_bit_for_bit``."""
     straight, _, half = straight_and_split(
         DATA / "bubbles_grains_restart_2d.yaml",
         "bubbles_grains_restart",
