@@ -245,8 +245,6 @@ def wall_continuity(axes, wall, fluid, cells, grid, kern, drho_w):
     (0 for wall-force particles, which carry no density; mDBC particles keep the
     integrated density only where their ghost node has no fluid, ``mdbc_wall_density``).
 
-    Compiled without fastmath (module docstring).
-
     ``wall`` = (x, v, method) of the walls, ``fluid`` = (x, v, mass), ``cells`` = (cell_of of
     the walls, cell_start and cell_order of the fluid); ``grid``, ``kern`` as in
     physics/pairs.py."""
