@@ -8,23 +8,28 @@
 # Weber number of 3.5 (at their rise velocity: above 4.8 mm), and leave at the free
 # surface, where they are counted.
 # Shows: the sparger's plume; small bubbles catching up with the slower large ones and
-#   merging, the merged ones splitting again, a size distribution of 2 to about 5 mm;
-#   the first bubbles reach the surface at 1.3 s, then the count in the column levels
-#   off at 100-140 (probes/totals.csv: bubbles, gas_volume, escaped_bubbles).
-# Measured to t = 3 s: 599 bubbles emitted, 2,179 merges, 1,784 splits, 96 escaped,
-#   108 in the column (a quarter above 3 mm, the largest 4.9 mm), rising at 0.22-0.30
-#   m/s; the gas in the column levels off at 2.5-2.6e-4 m^3 per metre of depth.
+#   merging, the merged ones splitting again, a size distribution of 1 to about 5 mm;
+#   the first bubbles reach the surface at 1.3 s, then the count in the column stays
+#   at 78-122 over 2-3 s (probes/totals.csv: bubbles, gas_volume, escaped_bubbles).
+# Measured to t = 3 s: 599 bubbles emitted, 6,401 merges, 6,018 splits, 98 escaped,
+#   118 in the column (a quarter above 3 mm, the largest 4.5 mm), rising at 0.13-0.36
+#   m/s (5-95 % over 2-3 s); the gas in the column stays at 2.4-2.8e-4 m^3 per metre of
+#   depth over 2-3 s.
 # 2D: the bubbles are spheres whose centres move in the plane; each stands for a row of
 #   bubbles 5 mm apart along z (bubbles.row_spacing, default the particle spacing), 200
-#   per metre of depth. That is still only about 1 % gas in the plume: its pull on the
-#   water (1.0 N per metre of depth at 0.6 s) drives the water in the plume up at
-#   0.7 mm/s on average over 2-3 s, below the water's own settling noise (at most 3 cm/s
-#   by 3 s), and the plume stays 2.2 cm wide. `--set bubbles.row_spacing=0.0005` (ten
-#   times the gas per metre) drives the plume's water at 7 cm/s by 0.6 s.
-# Size: 3,200 fluid and 714 wall particles at spacing 0.005 m; the bubbles (2-5 mm)
+#   per metre of depth. That is still only about 1 % gas in the plume, but its pull on
+#   the water (1.0 N per metre of depth at 0.6 s) drives the water in the middle of the
+#   column (|x - 0.1 m| < 11 mm) up at 24 mm/s on average over 2-3 s, in streaks of up
+#   to 7 cm/s by 3 s, and the plume wanders and spreads to 6.6 cm (5-95 % of the
+#   bubbles' x over 2-3 s). `--set bubbles.row_spacing=0.0005` (ten times the gas per
+#   metre) drove the plume's water at 7 cm/s by 0.6 s (measured at h = 1.3 dx without
+#   shifting, not re-measured).
+# Scheme: the default (Wendland C2, h = 1.5 dx = 7.5 mm, particle shifting on).
+# Size: 3,200 fluid and 714 wall particles at spacing 0.005 m; the bubbles (1-5 mm)
 #   are below a spacing (the point-bubble model samples the water around each).
-# Expected runtime: about 3-4 minutes to t = 3 s, 37,000 steps (218 s of stepping,
-#   223 s in all, measured with 1 numba thread on a busy 2-core machine).
+# Expected runtime: about 3-4 minutes to t = 3 s, 32,000 steps (209 s of stepping,
+#   213 s in all, measured with 1 numba thread on a 2-core machine shared with another
+#   job).
 # Production resolution: `--set particles.spacing=0.0025` (4x the particles, 2x the
 #   steps; the rows then default 2.5 mm apart, twice the gas per metre of depth: add
 #   `--set bubbles.row_spacing=0.005` to keep it); `--end 10` for a steady plume.
@@ -43,7 +48,6 @@ domain:
 
 particles:
   spacing: 0.005
-  smoothing_ratio: 1.3         # as its gallery pictures were made (the default was 1.3)
 
 gravity: [0.0, -9.81]
 

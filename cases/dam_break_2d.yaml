@@ -22,8 +22,8 @@ domain:                     # particles leaving it are removed, counted and repo
   periodic: [false, false]  # per axis; a periodic axis has no walls
 
 particles:
-  spacing: 0.004            # initial spacing dx
-  smoothing_ratio: 1.3      # h = smoothing_ratio * spacing
+  spacing: 0.004            # initial spacing dx; h = smoothing_ratio * spacing, and
+                            # smoothing_ratio (default 1.5) is best left alone
   kernel: wendland_c2       # wendland_c2 | cubic_spline | quintic_spline (at least)
 
 gravity: [0.0, -9.81]

@@ -7,8 +7,10 @@
 # x10, below 1230 K): the cooled base stiffens and the flow stops shorter. The twin is
 # the same run with a constant 3000 Pa s (a command-line override, below); the front
 # (probes/front.csv, max) of the two against time is docs/gallery/lava_runout.png
-# (scripts/plot_lava_runout.py). At t = 30 s the front stands at 97.7 m (Arrhenius)
-# against 106.5 m (constant), both still creeping.
+# (scripts/plot_lava_runout.py). At t = 30 s the flow's bulk (its farthest particle with
+# three neighbours within 0.5 m) stands at 80.1 m (Arrhenius) against 85.2 m (constant),
+# both still creeping. The probe's max reads lone particles that run ahead of the flow
+# from the foot of the slope (102.6 m and 92.0 m at 30 s).
 # Reproduces: "Volcanic Lava Flows ... Effect of variable viscosity on run-out distance:
 #   Comparison between run-out distances predicted for constant and variable viscosity
 #   lava flows" in P. W. Cleary, "Large scale industrial and geophysical flow modelling"
@@ -18,26 +20,27 @@
 # Cooling, exaggerated: the lava's conductivity is 4000 W/m/K (real basalt about 2),
 #   standing for the crust's and the base's cooling of a flow over hours, compressed
 #   into 30 s; at k = 400 only the row of particles on the ground cooled and the two
-#   run-outs differed by 1.3 %. The ground is held at 300 K (Morris' extrapolation,
-#   physics/thermal.py). The natural choice, `thermal: {heat_transfer_coefficient: ...,
-#   temperature: 300.0}` on the ground, HEATS the lava at present: the heat-transfer
-#   wall term has the wrong sign (heat_into_walls comes out negative; a fluid at 1000 K on
-#   a wall at 300 K with h_c = 1e3 gains 81 kJ in 0.2 s where it should lose 84 kJ; the
-#   lava reached 2080 K by t = 30 s). Use it once that is fixed.
+#   run-outs differed by 1.3 % (measured at h = 1.3 dx, not re-measured). The ground is
+#   held at 300 K (Morris' extrapolation, physics/thermal.py), as this case was made
+#   while the heat-transfer wall term had the wrong sign (docs/gallery/README.md,
+#   problem 8). That term is fixed and validated since; lava_runout_3d cools through
+#   `thermal: {heat_transfer_coefficient: ..., temperature: 300.0}` on its ground, the
+#   natural choice for a new case.
+# Scheme: the default (Wendland C2, h = 1.5 dx = 0.375 m, particle shifting on).
 # Size: spacing 0.25 m; 956 lava particles, 4,099 ground wall particles.
-# Expected runtime: about 1.5 minutes to t = 30 s (85 s measured, 76,404 steps: the
-#   viscous limit of the capped 3e4 Pa s, 3.8e-4 s, sets the step; the constant-viscosity
-#   twin 25 s, 23,673 steps; 1 numba thread on a busy 2-core machine).
+# Expected runtime: about 2 minutes to t = 30 s (108 s measured, 57,816 steps: the
+#   viscous limit of the capped 3e4 Pa s, 5.1e-4 s, sets the step; the constant-viscosity
+#   twin 41 s, 20,489 steps; 1 numba thread on a 2-core machine shared with another job).
 # Twin: `sphcli run cases/lava_runout_2d.yaml --set materials.lava.viscosity=3000.0
 #   --set "output.fields=[velocity, temperature, material]" -o runs/lava_runout_2d_constant`
 #   (the `viscosity` frame field exists only with a viscosity law: leaving it in the
 #   fields of a Newtonian run stops the run at its first frame with a KeyError).
 # Production resolution: `sphcli run cases/lava_runout_2d.yaml --set particles.spacing=0.1`
-#   (6x the particles, 6x the steps from the viscous limit: about an hour).
+#   (6x the particles, 6x the steps from the viscous limit: over an hour).
 # Look at: docs/gallery/lava_runout.png, probes/front.csv of both runs; the temperature
 #   and viscosity fields (`sphcli postprocess render runs/lava_runout_2d --field
 #   temperature`): the cooled, stiff base and front; probes/lava.csv (thermal_energy
-#   falls by heat_into_walls, 12.4 GJ per metre of width by 30 s, 5 % of it).
+#   falls by heat_into_walls, 11.4 GJ per metre of width by 30 s, 4.4 % of it).
 name: lava_runout_2d
 description: A lava flow down a 10 degree slope onto a plain, Arrhenius viscosity and cooling through the ground
 dimensions: 2
@@ -48,7 +51,6 @@ domain:
 
 particles:
   spacing: 0.25
-  smoothing_ratio: 1.3
   kernel: wendland_c2
 
 gravity: [0.0, -9.81]

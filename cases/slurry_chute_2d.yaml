@@ -5,11 +5,11 @@
 # onto an inclined chute plate (25 degrees, 2.6 m long, with a back plate at its top),
 # runs down it onto the floor of a receiving bin and against the bin's end wall. Feed
 # stops at t = 2 s; the run goes on to t = 5 s. What the yield stress does: the slurry
-# comes to rest (kinetic energy down from 2.9 kJ at 2 s to 5 J at 5 s) with its surface
-# still sloping, 0.2 m deep at the chute's foot and 0.3 m at the end wall, where the
-# wave that ran up the end wall left it; a Newtonian liquid would level out. (A layer
-# thinner than tau_y / (rho g sin 25) = 0.15 m would be held on the chute plate; here the
-# 4-particle stream still moving at 1-3 m/s when the feed stops slides off it.)
+# comes to rest in the bin (kinetic energy down from 1.8 kJ at 2 s to 5.5 J at 5 s) with
+# its surface almost level, 0.27 m deep at the chute's foot and 0.23 m at the end wall,
+# which its bulk reaches only at 3.1 s. (A layer thinner than tau_y / (rho g sin 25)
+# = 0.15 m would be held on the chute plate; here the 5-particle stream slides off it:
+# at 5 s a tail 0.05 m thick is still on the lower chute, sliding at 0.3 m/s.)
 # Reproduces: "SPH model of conveyor transfer chute for slurry/fine particulates" in
 #   P. W. Cleary, "Large scale industrial and geophysical flow modelling" (CSIRO;
 #   /work/shared/seed/000_9ccd1cf82e0c20e0.txt): "Interested in flow of fine material
@@ -21,19 +21,21 @@
 #   gdot with m = 1 s: unyielded slurry is a very viscous liquid of mu_p + tau_y m
 #   = 1000 Pa s that creeps (at shear rates up to about 1/m = 1 1/s), it does not stop
 #   dead. A larger m holds better, but the viscous step limit follows the largest
-#   viscosity (h^2 rho / (24 mu) = 4.5e-5 s here, a third of the CFL step): the step
+#   viscosity (h^2 rho / (24 mu) = 6.0e-5 s here, two fifths of the CFL step): the step
 #   falls in proportion to m, and as spacing^2.
+# Scheme: the default (Wendland C2, h = 1.5 dx = 0.03 m, particle shifting on).
 # Size: spacing 0.02 m; 1,510 slurry particles (all from the spout: 0.2 m at 1.5 m/s for
 #   2 s), 1,242 wall particles (753 chute, 489 bin).
-# Expected runtime: about 2 minutes to t = 5 s (101 s measured, 109,528 steps, with 1
-#   numba thread on a busy 2-core machine; numba compile excluded).
+# Expected runtime: about 2 minutes to t = 5 s (126 s measured, 82,175 steps, with 1
+#   numba thread on a 2-core machine shared with another job; numba compile excluded).
 # Production resolution: `sphcli run cases/slurry_chute_2d.yaml --set particles.spacing=0.01`
 #   (4x the particles, 4x the steps: the viscous limit goes as spacing^2; about 30 min).
 # Look at: the velocity field (`sphcli postprocess render runs/slurry_chute_2d --field
-#   velocity`): the stream on the chute, the wave against the end wall, the slurry at
-#   rest at the end; the viscosity field (`--field viscosity`): low (tens of Pa s) where
+#   velocity`): the stream on the chute, the sheet along the bin floor, the slurry at
+#   rest at the end; the viscosity field (`--field viscosity`): low (about 100 Pa s) where
 #   the slurry is sheared, near mu_p + tau_y m = 1000 Pa s where it is unyielded;
-#   probes/slurry.csv (kinetic energy); probes/front.csv (max: the toe).
+#   probes/slurry.csv (kinetic energy); probes/front.csv (max: the toe, but from 1.3 s
+#   the clump of four particles thrown ahead to the end wall).
 name: slurry_chute_2d
 description: A Bingham slurry down an inclined transfer chute onto a floor (yield stress holds a heap)
 dimensions: 2
@@ -44,7 +46,6 @@ domain:
 
 particles:
   spacing: 0.02
-  smoothing_ratio: 1.3
   kernel: wendland_c2
 
 gravity: [0.0, -9.81]

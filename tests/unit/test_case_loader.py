@@ -27,7 +27,7 @@ def test_dam_break_loads_as_documented():
     assert case.name == "dam_break_2d"
     assert case.dimensions == 2
     assert case.particles.spacing == 0.004
-    assert case.h == pytest.approx(0.0052)
+    assert case.h == pytest.approx(0.006)
     assert case.materials["water"].resolved_sound_speed() == 25.0
     assert [b.name for b in case.bodies] == ["column", "tank"]
     assert case.bodies[1].open_faces == ["+y"]

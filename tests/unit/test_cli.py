@@ -147,7 +147,7 @@ def test_validate_default_case():
     }
     assert counts["column"] > 1000 and counts["tank"] > 500
     assert f"total {counts['column'] + counts['tank']} particles" in text
-    assert "h = 0.0052 m" in text and "initial dt" in text
+    assert "h = 0.006 m" in text and "initial dt" in text
 
 
 def test_validate_refuses_an_empty_body():
@@ -158,12 +158,12 @@ def test_validate_refuses_an_empty_body():
 
 @pytest.mark.parametrize("command", ["validate", "run"])
 def test_dt_min_above_the_first_stable_step_is_a_case_error(command, tmp_path):
-    """The dam break's first stable step is 5.2e-5 s: a dt_min of 9e-4 s (below dt_max)
+    """The dam break's first stable step is 6e-5 s: a dt_min of 9e-4 s (below dt_max)
     is a fault of the case (exit 2, naming time.dt_min), not a divergence (exit 3)."""
     args = [command, DEFAULT_CASE, "--set", "time.dt_min=9e-4"]
     result = invoke(*args, *(["-o", tmp_path / "run", "-q"] if command == "run" else []))
     assert_usage_error(result, "time.dt_min")
-    assert "above the stable time step of the initial state, 5.2e-05 s" in result.output
+    assert "above the stable time step of the initial state, 6e-05 s" in result.output
 
 
 def test_a_body_partly_outside_the_domain_is_warned_with_its_loss():

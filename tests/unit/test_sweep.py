@@ -300,8 +300,8 @@ def test_a_failing_and_a_diverging_variant_do_not_stop_the_others(tmp_path):
         parameters={
             "materials.water.viscosity": [1.0e-3, -1.0, 1.0e-2, 1.0e-2],
             "time.end": [0.01, 0.01, 0.01, 0.01],
-            # the last: the first step, 1.3e-4 s, passes; at step 61 dt is 1.289e-4 s
-            "time.dt_min": [1e-9, 1e-9, 1e-9, 1.295e-4],
+            # the last: the first step, 1.5e-4 s, passes; at step 29 dt is 1.4882e-4 s
+            "time.dt_min": [1e-9, 1e-9, 1e-9, 1.4885e-4],
         },
         metrics=METRICS[:2],
     )
