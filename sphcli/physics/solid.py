@@ -899,7 +899,7 @@ def solid_gathers_fluid(axes, solid, fluid, cells, grid, kern, consts, out):
                 acc[b, 2] += az
 
 
-@njit(parallel=True, fastmath=True, cache=True)
+@njit(parallel=True, cache=True)
 def fluid_gathers_solid(axes, fluid, solid, cells, grid, kern, consts, out):
     """The fluid side of the fluid-solid relation: each fluid particle a in ``near``
     sees solid particle b as a particle of mass rho_b V_b (V_b = m_b / rho_s,b) at the
@@ -911,7 +911,11 @@ def fluid_gathers_solid(axes, fluid, solid, cells, grid, kern, consts, out):
     Tuples: ``fluid`` = (x, v, rho, P/rho^2, material); ``solid`` = (x, v, rho, mass,
     wet pressure, wet density); ``cells`` = (cell_start, cell_order of the solids,
     ``near`` fluid indices, cell_of of the fluid); ``consts`` = (c_s per material,
-    alpha, eta^2); ``out`` = (drho, acc) of the fluid."""
+    alpha, eta^2); ``out`` = (drho, acc) of the fluid.
+
+    Compiled without fastmath, as the wall kernels are (physics/boundary.py): with it,
+    the elastic gate's fluid rates from a fresh compile and from the cache differed
+    within 40 steps (tests/regression/test_cache_determinism.py)."""
     xf, vf, rhof, prf, matf = fluid
     xs, vs, rhos, masss, wet_p, wet_rho = solid
     scell_start, scell_order, near, cell_of = cells

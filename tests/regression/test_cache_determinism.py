@@ -2,22 +2,25 @@
 that compiles every kernel afresh (an empty ``NUMBA_CACHE_DIR``) and by one that loads
 them from the cache it wrote end in the same state, bit for bit. With fastmath in the
 wall kernels the two differed by an ulp within a step and a marginal run changed its
-outcome (physics/boundary.py, module docstring). Slow: the first process compiles the
-kernels of both cases, about two minutes on two cores."""
+outcome (physics/boundary.py, module docstring); with it in ``fluid_gathers_solid``
+(physics/solid.py) the elastic gate's fluid differed within 40 steps. Slow: the first
+process compiles the kernels of the three cases, about three minutes on two cores."""
 
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 #: a 2D tank on mDBC walls and a 3D one on dynamic particles, at the default scheme,
-#: each with a water column off its wall so that the fluid moves
+#: each with a water column off its wall so that the fluid moves, and the elastic gate
+#: (fluid on a solid) at 1.5 times its spacing
 STEPPER = """
 import sys
 import numpy as np
-from sphcli.case import case_from_dict
+from sphcli.case import case_from_dict, load_case
 from sphcli.setup import build_simulation
 
 def tank(dim, boundary, spacing):
@@ -40,16 +43,26 @@ def tank(dim, boundary, spacing):
         "numerics": {"boundary": boundary},
     }
 
+def gate():
+    return load_case(sys.argv[2], ["particles.spacing=0.001875"], check_resources=False)
+
 out = {}
-for dim, boundary, spacing, steps in ((2, "mdbc", 0.01, 80), (3, "dynamic_particles", 0.02, 40)):
-    sim = build_simulation(case_from_dict(tank(dim, boundary, spacing), source="<tank>"))
+runs = (
+    ("tank2d", lambda: case_from_dict(tank(2, "mdbc", 0.01), source="<tank>"), 80),
+    ("tank3d", lambda: case_from_dict(tank(3, "dynamic_particles", 0.02), source="<tank>"), 40),
+    ("gate", gate, 40),
+)
+for label, case, steps in runs:
+    sim = build_simulation(case())
     for _ in range(steps):
         sim.step()
     for name, pset in sim.state.sets.items():
         for key, values in pset.arrays.items():
-            out[f"{dim}d.{name}.{key}"] = np.array(values)
+            out[f"{label}.{name}.{key}"] = np.array(values)
 np.savez(sys.argv[1], **out)
 """
+
+GATE_CASE = Path(__file__).resolve().parents[2] / "cases" / "elastic_gate_2d.yaml"
 
 
 @pytest.mark.slow
@@ -58,7 +71,9 @@ def test_fresh_compile_and_cache_give_the_same_run(tmp_path):
     states = []
     for run in ("fresh", "cached"):
         path = tmp_path / f"{run}.npz"
-        subprocess.run([sys.executable, "-c", STEPPER, str(path)], env=env, check=True)
+        subprocess.run(
+            [sys.executable, "-c", STEPPER, str(path), str(GATE_CASE)], env=env, check=True
+        )
         states.append(np.load(path))
     fresh, cached = states
     assert sorted(fresh.files) == sorted(cached.files)
