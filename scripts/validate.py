@@ -83,8 +83,9 @@ BENCHMARKS = {
     "dam_break": (lambda: bench.run_dam_break(25), lambda: bench.run_dam_break(25)),
     "dam_break_fine": (lambda: bench.run_dam_break(50), None),
     "spheric2": (
-        lambda: bench.run_spheric2(0.04, end=3.0),
-        lambda: bench.run_spheric2(0.05, end=1.5),
+        # 0.03 m: the finest that runs in 30 minutes here (24 min at one thread, 2026-12-25)
+        lambda: bench.run_spheric2(0.03),
+        lambda: bench.run_spheric2(0.04),
     ),
     "conservation": (
         lambda: [
@@ -366,8 +367,9 @@ def _plot_spheric2(res, axes):
             t0, hmax, tmax = analytic.SPHERIC2_SUMMARY[name]
             ax.plot([t0], [0.01], "|", ms=12, color=line.get_color())
             ax.plot([tmax], [hmax], "*", ms=10, color=line.get_color(), label=f"{name} exp. max")
-    h4 = analytic.SPHERIC2_H4
-    ax.plot(list(h4), list(h4.values()), "o", color="k", label="H4 experiment")
+    for name, marker in (("H2", "s"), ("H4", "o")):
+        heights = analytic.SPHERIC2_HEIGHTS[name]
+        ax.plot(list(heights), list(heights.values()), marker, color="k", label=f"{name} exp.")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("height [m]")
     ax.legend(fontsize=6)

@@ -165,8 +165,18 @@ SPHERIC2_SUMMARY = {
 }
 #: P1 10 ms-averaged maximum [Pa]
 SPHERIC2_P1_MAX_10MS = 10.1e3
-#: H4: initial height, and heights at t = 1, 2, 3 s [m]
-SPHERIC2_H4 = {0.0: 0.548, 1.0: 0.426, 2.0: 0.279, 3.0: 0.130}
+#: Heights of H2 and H4 at t = 0.5, 1 and 2 s [m] (issue 11's validation 5): each the mean
+#: of the raw file's 21 samples within ``SPHERIC2_WINDOW`` of the time, from its second and
+#: fourth height columns (H2 and H4 in either column order). VALIDATION.md's summary table
+#: gives these H4 values (0.426, 0.279, 0.130 m) but labels them 1, 2 and 3 s; the file has
+#: them at 0.5, 1 and 2 s (H4 reads 0.5467 m at t = 0, 0.4261 m at 0.5000 s, 0.2789 m at
+#: 1.0000 s and 0.1295 m at 2.0000 s).
+SPHERIC2_HEIGHTS = {
+    "H2": {0.5: 0.0988, 1.0: 0.1791, 2.0: 0.2860},
+    "H4": {0.5: 0.4271, 1.0: 0.2788, 2.0: 0.1296},
+}
+#: half-width of the averaging window of ``SPHERIC2_HEIGHTS`` [s]
+SPHERIC2_WINDOW = 0.01
 
 
 # ---------------------------------------------------------------------------- section 6

@@ -18,9 +18,10 @@ from pathlib import Path
 
 import numpy as np
 from analytic import (
-    SPHERIC2_H4,
+    SPHERIC2_HEIGHTS,
     SPHERIC2_P1_MAX_10MS,
     SPHERIC2_SUMMARY,
+    SPHERIC2_WINDOW,
     couette,
     martin_moyce,
     poiseuille,
@@ -577,13 +578,18 @@ def run_dam_break(a_over_dx: int = 25) -> Result:
 # ---------------------------------------------------------------------------- SPHERIC 2
 
 
-def run_spheric2(spacing: float = 0.04, end: float = 3.0) -> Result:
-    """SPHERIC test 2 against the experiment's summary numbers (VALIDATION.md section 2).
+def run_spheric2(spacing: float = 0.04, end: float = 2.1) -> Result:
+    """SPHERIC test 2 against the MARIN experiment (VALIDATION.md section 2), at the
+    default scheme.
 
-    Compared: the arrival times of H1-H3 (first H > 1 cm), P1 and P3 (first P > 500 Pa),
-    the maxima of H1-H3 within the run, the P1 maximum (10 ms moving average), and H4 at
-    t = 1, 2, 3 s. Tolerances from the [JUDG] notes of VALIDATION.md: arrival 0.05 s for
-    heights, 0.02 s for P1; H maxima and H4 15 %; P1 maximum 30 %.
+    Issue 11's validation 5: H2 and H4 at t = 0.5, 1 and 2 s within 15 % (means over
+    +-``SPHERIC2_WINDOW``, as the experiment's ``SPHERIC2_HEIGHTS``), and the rise of P1
+    (first P > 500 Pa) within 0.03 s of 0.393 s. Also compared, with the [JUDG]
+    tolerances of VALIDATION.md: the arrival times of H1-H3 (first H > 1 cm, 0.05 s) and
+    of P3 (0.05 s), the maxima of H1-H3 within the run (15 %) and the P1 maximum of a
+    10 ms moving average (30 %); and that no fluid leaves the tank (the domain reaches
+    0.3 m above its rim). ``info`` gives the largest fluid speed of the 5 ms samples: the
+    flow's own is about 5 m/s, a blow-up shows as tens of m/s.
     """
     case = load("spheric2", "spheric2", [f"particles.spacing={spacing}", f"time.end={end}"])
     clock = time.perf_counter()
@@ -592,12 +598,15 @@ def run_spheric2(spacing: float = 0.04, end: float = 3.0) -> Result:
     rows = []
     t = 0.0
     dt_s = 0.005
+    fastest = (0.0, 0.0)  # the largest fluid speed [m/s] and when
     while t < end - 1e-12:
         t = min(t + dt_s, end)
         run.run_to(t)
         snap = snapshot_from_state(run.state)
         cache: dict = {}
         rows.append([t] + [evaluate_probe(run.probes[n], snap, run.ctx, cache)[0] for n in names])
+        speed = float(np.sqrt((run.state.fluid["v"] ** 2).sum(axis=1)).max())
+        fastest = max(fastest, (speed, t))
     runtime = time.perf_counter() - clock
     data = np.array(rows)
     ts = data[:, 0]
@@ -625,7 +634,7 @@ def run_spheric2(spacing: float = 0.04, end: float = 3.0) -> Result:
                     f"at {t_max} s",
                 )
             )
-    for n, tol in (("P1", 0.02), ("P3", 0.05)):
+    for n, tol in (("P1", 0.03), ("P3", 0.05)):
         t_ref = SPHERIC2_SUMMARY[n][0]
         t_sim = arrival(sig[n], 500.0)
         res.checks.append(
@@ -642,19 +651,26 @@ def run_spheric2(spacing: float = 0.04, end: float = 3.0) -> Result:
             f"{SPHERIC2_P1_MAX_10MS:.0f} Pa",
         )
     )
-    for t_ref, h_ref in SPHERIC2_H4.items():
-        if 0.0 < t_ref <= end:
-            h_sim = float(np.interp(t_ref, ts, sig["H4"]))
-            res.checks.append(
-                Check(
-                    f"H4 at t = {t_ref:g} s",
-                    abs(h_sim - h_ref) / h_ref,
-                    0.15,
-                    detail=f"{h_sim:.3f} vs {h_ref} m",
+    for n, heights in SPHERIC2_HEIGHTS.items():
+        for t_ref, h_ref in heights.items():
+            if t_ref + SPHERIC2_WINDOW <= end:
+                near = np.abs(ts - t_ref) <= SPHERIC2_WINDOW + 1e-9
+                h_sim = float(sig[n][near].mean())
+                res.checks.append(
+                    Check(
+                        f"{n} at t = {t_ref:g} s",
+                        abs(h_sim - h_ref) / h_ref,
+                        0.15,
+                        detail=f"{h_sim:.3f} vs {h_ref} m",
+                    )
                 )
-            )
+    lost = run.state.counters["left_domain"]
+    res.checks.append(
+        Check("fluid particles that left the tank", lost, 0, detail=f"{lost} of {run.count0}")
+    )
     res.series = {"t": ts, **sig}
     res.info["particles"] = f"{run.count0} fluid, {len(run.state.wall['x'])} wall"
+    res.info["largest fluid speed"] = f"{fastest[0]:.2f} m/s at {fastest[1]:.3f} s"
     return res
 
 

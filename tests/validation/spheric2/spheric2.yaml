@@ -4,9 +4,13 @@
 #   (arrival times, maxima) in VALIDATION.md section 2 and tests/validation/analytic.py.
 #   Tank 3.22 x 1.0 x 1.0 m, water 1.228 x 1.0 x 0.55 m at x in [1.992, 3.22], box
 #   0.161 x 0.403 x 0.161 m centred at x = 0.744, y = 0.5.
-# Coarse: spacing 0.04 m (about 10k fluid particles); the raw experiment file is not in
-#   this repository, so only its summary is compared (scripts/validate.py only).
-# Expected runtime: tens of minutes to t = 3 s on 2 cores at 0.04 m.
+# Compared (tests/validation/validation_bench.py run_spheric2; scripts/validate.py only):
+#   H2 and H4 at t = 0.5, 1 and 2 s, the rise of P1, and the arrivals and maxima of the
+#   raw experiment file (tests/validation/analytic.py SPHERIC2_*).
+# Scheme: the defaults (Wendland C2, h = 1.5 dx, delta-SPH, shifting, dynamic-particle
+#   walls); the material's sound speed is the case's.
+# Measured (2026-12-25): it misses at 0.04 m and blows up from 0.7 s at 0.03 m; with
+#   shifting off or artificial viscosity 0.05 it stays calm (README, known gaps).
 # Look at: gauges H1-H4 (height), point probes P1, P3 on the box's front face.
 name: spheric2
 description: SPHERIC test 2, 3D dam break with a box obstacle (coarse)
@@ -16,7 +20,6 @@ domain:
   max: [3.42, 1.2, 1.3]
 particles:
   spacing: 0.04
-  smoothing_ratio: 1.3
   kernel: wendland_c2
 gravity: [0.0, 0.0, -9.81]
 materials:
@@ -41,7 +44,6 @@ bodies:
     shape: {type: box, min: [0.6635, 0.2985, -0.2], max: [0.8245, 0.7015, 0.161]}
 time:
   end: 3.0
-  cfl: 0.25
 output:
   interval: 0.1
 probes:
@@ -51,5 +53,3 @@ probes:
   - {name: H4, type: gauge, position: [2.638, 0.5], interval: 0.01}
   - {name: P1, type: point, position: [0.8245, 0.5, 0.021], fields: [pressure], interval: 0.002}
   - {name: P3, type: point, position: [0.8245, 0.5, 0.101], fields: [pressure], interval: 0.002}
-numerics:
-  artificial_viscosity: 0.05
