@@ -4,7 +4,7 @@ them from the cache it wrote end in the same state, bit for bit. With fastmath i
 wall kernels the two differed by an ulp within a step and a marginal run changed its
 outcome (physics/boundary.py, module docstring); with it in ``fluid_gathers_solid``
 (physics/solid.py) the elastic gate's fluid differed within 40 steps. Slow: the first
-process compiles the kernels of the three cases, about three minutes on two cores."""
+process compiles the kernels of the three cases, about 90 s on two cores."""
 
 import os
 import subprocess
