@@ -32,6 +32,7 @@ from scipy.spatial import cKDTree
 
 from sphcli.case import case_from_dict, load_case
 from sphcli.io.probes import evaluate_probe, snapshot_from_state
+from sphcli.physics.timestep import max_norms
 from sphcli.setup import build_config, build_simulation, probe_context
 
 HERE = Path(__file__).resolve().parent
@@ -605,8 +606,8 @@ def run_spheric2(spacing: float = 0.04, end: float = 2.1) -> Result:
         snap = snapshot_from_state(run.state)
         cache: dict = {}
         rows.append([t] + [evaluate_probe(run.probes[n], snap, run.ctx, cache)[0] for n in names])
-        speed = float(np.sqrt((run.state.fluid["v"] ** 2).sum(axis=1)).max())
-        fastest = max(fastest, (speed, t))
+        speed, _, _ = max_norms(run.state.fluid["v"], run.state.fluid["acc"])
+        fastest = max(fastest, (float(speed), t))
     runtime = time.perf_counter() - clock
     data = np.array(rows)
     ts = data[:, 0]
